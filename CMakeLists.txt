@@ -1,0 +1,48 @@
+# Whole-body MPC for the HRP-2: the build.
+#
+# Two halves share this tree. The onboard half (rt/, hal/, policy/,
+# drivers/can, drivers/dds) has no MuJoCo dependency and is what
+# toolchain/ cross-compiles. The offboard half (offboard/, drivers/sim)
+# links MuJoCo 2.2.2 and is built only when HRP2_OFFBOARD is ON.
+cmake_minimum_required(VERSION 3.22)
+project(hrp2_wbmpc VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+option(HRP2_WERROR    "Treat warnings as errors" ON)
+option(HRP2_OFFBOARD  "Build the MuJoCo-based solver and simulator" ON)
+option(HRP2_WITH_DDS  "Build the Cyclone DDS link" ON)
+option(HRP2_WITH_CAN  "Build the SocketCAN CiA 402 driver" ON)
+option(HRP2_BENCH     "Build Google Benchmark targets" ON)
+set(HRP2_SANITIZE "" CACHE STRING "Sanitizer for the whole build: thread | address | (empty)")
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(Hrp2Defaults)
+
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+
+enable_testing()
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+if(HRP2_OFFBOARD)
+  include(Hrp2MuJoCo)
+endif()
+
+# Folders by concern (see ../shared/DESIGN.md). Each owns its CMakeLists.txt.
+add_subdirectory(rt)
+add_subdirectory(hal)
+add_subdirectory(policy)
+add_subdirectory(drivers)
+if(HRP2_OFFBOARD)
+  add_subdirectory(offboard)
+endif()
+add_subdirectory(tests)

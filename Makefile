@@ -1,0 +1,49 @@
+# The front door. `make run` runs the main job, `make test` every test; both
+# install what is missing first (toolchain/deps.sh, idempotent).
+#
+#   make deps        install missing Debian packages (nothing if all present)
+#   make / build     configure and build into build/
+#   make test        deps + build + ctest, ThreadSanitizer tests, aarch64 cross tests
+#   make test-tsan   the concurrency tests under ThreadSanitizer (build-tsan/)
+#   make cross       cross-build the onboard targets into build-aarch64/, test under qemu
+#   make run         the main job (see README.md)
+#   make bench       benchmarks (RESULT lines)
+#   make jitter      RT loop vs cyclictest latency (RESULT lines)
+SHELL := /bin/bash
+JOBS  ?= $(shell nproc)
+BUILD ?= build
+CMAKE_FLAGS ?=
+CTEST_FLAGS ?= --output-on-failure
+
+.PHONY: all deps build test test-unit test-tsan cross run bench jitter clean
+
+all: build
+
+deps:
+	@bash toolchain/deps.sh
+
+build: deps
+	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || { cat $(BUILD).configure.log; exit 1; }
+	@cmake --build $(BUILD) -j $(JOBS)
+
+test-unit: build
+	cd $(BUILD) && ctest -j $(JOBS) $(CTEST_FLAGS)
+
+test: test-unit test-tsan cross
+
+# Onboard-only tree with -fsanitize=thread: the lock-free primitives and the
+# runtime's threads. Cyclone and MuJoCo are not instrumented, so they are out.
+test-tsan: deps
+	@cmake -S . -B build-tsan -DHRP2_SANITIZE=thread -DHRP2_OFFBOARD=OFF -DHRP2_WITH_DDS=OFF \
+	  -DHRP2_WITH_CAN=OFF -DHRP2_BENCH=OFF > build-tsan.configure.log 2>&1 || { cat build-tsan.configure.log; exit 1; }
+	@cmake --build build-tsan -j $(JOBS)
+	cd build-tsan && TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" ctest -j $(JOBS) $(CTEST_FLAGS) -L 'rt|runtime|policy'
+
+cross: deps
+	@cmake -S . -B build-aarch64 -DCMAKE_TOOLCHAIN_FILE=toolchain/aarch64-linux-gnu.cmake \
+	  -DHRP2_OFFBOARD=OFF -DHRP2_BENCH=OFF > build-aarch64.configure.log 2>&1 || { cat build-aarch64.configure.log; exit 1; }
+	@cmake --build build-aarch64 -j $(JOBS)
+	cd build-aarch64 && ctest -j $(JOBS) $(CTEST_FLAGS)
+
+clean:
+	rm -rf build build-tsan build-aarch64 *.configure.log

@@ -1,0 +1,12 @@
+# drivers/: hardware and link backends, one folder each.
+#   can/  SocketCAN + CiA 402 (onboard)     dds/  Cyclone DDS link (both sides)
+#   sim/  MuJoCo plant HAL backend (offboard only: links MuJoCo)
+if(HRP2_WITH_CAN AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/can/CMakeLists.txt)
+  add_subdirectory(can)
+endif()
+if(HRP2_WITH_DDS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dds/CMakeLists.txt)
+  add_subdirectory(dds)
+endif()
+if(HRP2_OFFBOARD AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sim/CMakeLists.txt)
+  add_subdirectory(sim)
+endif()

@@ -1,0 +1,10 @@
+# hal/: the HAL interface, the HRP-2 description, backend selection and the
+# built-in `model` backend. No MuJoCo, no buses.
+add_library(hrp2_hal
+  robot_description.cpp
+  backend.cpp
+  registry.cpp
+  model_backend.cpp)
+target_include_directories(hrp2_hal PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hrp2_hal PUBLIC hrp2_rtcore)
+hrp2_target_defaults(hrp2_hal)

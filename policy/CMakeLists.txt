@@ -1,0 +1,9 @@
+# policy/: the policy type, validation, resampling, evaluation, file format.
+add_library(hrp2_policy
+  policy.cpp
+  validate.cpp
+  resample.cpp
+  evaluate.cpp)
+target_include_directories(hrp2_policy PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hrp2_policy PUBLIC hrp2_hal hrp2_rtcore)
+hrp2_target_defaults(hrp2_policy)

@@ -1,0 +1,90 @@
+// policy/evaluate.cpp — tracking modes and command limits.
+#include "policy/evaluate.h"
+
+#include <algorithm>
+
+#include "policy/state_difference.h"
+
+namespace hrp2::policy {
+
+std::string_view toString(TrackingMode m) noexcept {
+  switch (m) {
+    case TrackingMode::kFeedback: return "feedback";
+    case TrackingMode::kFeedforward: return "feedforward";
+    case TrackingMode::kReference: return "reference";
+  }
+  return "?";
+}
+
+bool parseTrackingMode(std::string_view text, TrackingMode* out) noexcept {
+  for (TrackingMode m : {TrackingMode::kFeedback, TrackingMode::kFeedforward, TrackingMode::kReference}) {
+    if (text == toString(m)) {
+      *out = m;
+      return true;
+    }
+  }
+  return false;
+}
+
+void evaluateTick(const TickPlan& plan, int tick, TrackingMode mode, const MeasuredState& x, double* dx,
+                  EvalOutput& out) noexcept {
+  const double* q_ref = plan.qAt(tick);
+  const double* v_ref = plan.vAt(tick);
+  const double* u_ref = plan.uAt(tick);
+  out.tick = tick;
+  const TrackingMode applied = plan.kind == ControlKind::kTorque ? TrackingMode::kReference : mode;
+  out.applied = applied;
+
+  for (int j = 0; j < hal::kNumJoints; ++j) {
+    out.q_cmd[static_cast<std::size_t>(j)] = q_ref[hal::kJointQ0 + j];
+    out.qd_cmd[static_cast<std::size_t>(j)] = v_ref[hal::kJointV0 + j];
+  }
+  if (applied == TrackingMode::kReference) return;
+
+  if (applied == TrackingMode::kFeedback) {
+    differenceState(x.q.data(), x.v.data(), q_ref, v_ref, dx);
+    if (!x.has_pose) {
+      for (int i = 0; i < 3; ++i) dx[i] = dx[kNv + i] = 0.0;
+    }
+    if (!x.has_orientation) {
+      for (int i = 3; i < 6; ++i) dx[i] = dx[kNv + i] = 0.0;
+    }
+  }
+  const double* K = plan.KAt(tick);
+  for (int j = 0; j < hal::kNumJoints; ++j) {
+    const int c = plan.control_of_joint[static_cast<std::size_t>(j)];
+    if (c < 0) continue;
+    double u = u_ref[c];
+    if (applied == TrackingMode::kFeedback) {
+      const double* row = K + static_cast<std::ptrdiff_t>(c) * kNdx;
+      double acc = 0.0;
+      for (int i = 0; i < kNdx; ++i) acc += row[i] * dx[i];
+      u += acc;
+    }
+    out.q_cmd[static_cast<std::size_t>(j)] = u;
+  }
+}
+
+CommandLimitStats limitCommand(std::array<double, hal::kNumJoints>& q_cmd,
+                               const std::array<double, hal::kNumJoints>& q_prev, double dt_s) noexcept {
+  CommandLimitStats s;
+  const auto& J = hal::joints();
+  for (std::size_t j = 0; j < q_cmd.size(); ++j) {
+    double q = q_cmd[j];
+    const double lo = J[j].lower_rad, hi = J[j].upper_rad;
+    if (!(q >= lo)) {  // also catches NaN: NaN goes to the previous target below
+      q = q != q ? q_prev[j] : lo;
+      ++s.clamped_to_limits;
+    } else if (q > hi) {
+      q = hi;
+      ++s.clamped_to_limits;
+    }
+    const double step = J[j].max_velocity_rad_s * dt_s;
+    const double limited = std::clamp(q, q_prev[j] - step, q_prev[j] + step);
+    if (limited != q) ++s.rate_limited;
+    q_cmd[j] = limited;
+  }
+  return s;
+}
+
+}  // namespace hrp2::policy

@@ -1,0 +1,1 @@
+hrp2_add_gtest(hal_test SOURCES hal_test.cpp LIBS hrp2_hal LABEL hal)
