@@ -1,0 +1,93 @@
+// policy/link.h — the transport seams between runtime and solver.
+//
+// Owns the four interfaces a link implements and the in-process link that
+// tests and single-process runs use. The runtime takes policies from a
+// PolicySource (its receiver thread blocks in next()) and gives states to a
+// StateSink (its publisher thread). The solver takes states from a
+// StateSource and targets from a TargetSource, and gives policies to a
+// PolicySink. Neither the solver nor the runtime knows which transport is
+// behind them (drivers/dds for two processes or machines, InProcessLink
+// here, a file replay for demos). None of these are called on the RT thread.
+#pragma once
+
+#include <condition_variable>
+#include <cstdint>
+#include <mutex>
+#include <string_view>
+
+#include "policy/messages.h"
+#include "policy/policy.h"
+#include "policy/validate.h"
+
+namespace hrp2::policy {
+
+struct SourceEvent {
+  // kPeerLost: the transport noticed the solver is gone (liveliness,
+  // deadline); the runtime's watchdog holds at once instead of waiting T1.
+  enum class Kind : std::uint8_t { kPolicy, kTimeout, kClosed, kRejected, kPeerLost };
+  Kind kind = Kind::kTimeout;
+  Reject reason = Reject::kNone;  // kRejected: refused by the transport (malformed, unauthorised, schema)
+};
+
+class PolicySource {
+ public:
+  virtual ~PolicySource() = default;
+  // Blocks up to timeout_ns for the next policy; fills `out` on kPolicy.
+  virtual SourceEvent next(Policy& out, std::int64_t timeout_ns) = 0;
+  virtual std::string_view describe() const = 0;
+};
+
+class StateSink {
+ public:
+  virtual ~StateSink() = default;
+  virtual void publish(const RobotStateMsg& state) = 0;
+};
+
+class StateSource {
+ public:
+  virtual ~StateSource() = default;
+  // Waits up to timeout_ns for a state newer than `after_seq`; false on timeout/close.
+  virtual bool waitNewer(std::uint64_t after_seq, RobotStateMsg& out, std::int64_t timeout_ns) = 0;
+};
+
+class PolicySink {
+ public:
+  virtual ~PolicySink() = default;
+  virtual void send(const Policy& policy) = 0;
+};
+
+class TargetSource {
+ public:
+  virtual ~TargetSource() = default;
+  // Non-blocking: the newest target message since the last call, if any.
+  virtual bool poll(TargetMsg& out) = 0;
+};
+
+// Everything in one process, for tests and in-process runs: latest-value
+// semantics for states and targets (keep-last 1), a one-deep mailbox for
+// policies (a newer one replaces an unread older one, as keep-last 1 does).
+class InProcessLink final : public PolicySource, public StateSink, public StateSource, public PolicySink,
+                            public TargetSource {
+ public:
+  SourceEvent next(Policy& out, std::int64_t timeout_ns) override;
+  std::string_view describe() const override { return "in-process"; }
+  void publish(const RobotStateMsg& state) override;
+  bool waitNewer(std::uint64_t after_seq, RobotStateMsg& out, std::int64_t timeout_ns) override;
+  void send(const Policy& policy) override;
+  bool poll(TargetMsg& out) override;
+  void setTarget(const TargetMsg& t);
+  void close();  // wakes every waiter; next() then returns kClosed
+
+ private:
+  std::mutex m_;
+  std::condition_variable cv_;
+  Policy policy_;
+  bool has_policy_ = false;
+  RobotStateMsg state_;
+  bool has_state_ = false;
+  TargetMsg target_;
+  bool has_target_ = false;
+  bool closed_ = false;
+};
+
+}  // namespace hrp2::policy
