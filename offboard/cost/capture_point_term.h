@@ -1,0 +1,34 @@
+// offboard/cost/capture_point_term.h — balance: capture point over the support.
+//
+// Owns the balance residual of the whole-body task (Pratt 2006; the paper's
+// cost iii): the horizontal capture point ξ = c + ċ / ω of the robot's
+// centre of mass c (subtree of the root body), ω = sqrt(g / z_c), minus the
+// centre of the support polygon, taken as the mean of the support sites
+// (the soles). r = ξ_xy - s_xy (2). Jacobian on [dq, dv]: ∂r/∂dq = J_c,xy -
+// mean(J_site,xy) (the term ∂(J_c v)/∂q is dropped, Gauss-Newton style) and
+// ∂r/∂dv = J_c,xy / ω, with J_c from mj_jacSubtreeCom.
+#pragma once
+
+#include <vector>
+
+#include "offboard/cost/term.h"
+
+namespace hrp2::cost {
+
+class CapturePointTerm final : public Term {
+ public:
+  CapturePointTerm(std::string name, const mjModel* m, int root_body, std::vector<int> support_sites,
+                   double omega, Norm norm);
+  void residual(const TermContext& c, const TermParams& p, double* r, double* J) const override;
+  double omega() const noexcept { return omega_; }
+
+  // ξ_xy and the support centre for reporting/tests (stages computed).
+  void capturePoint(const mjModel* m, mjData* d, double* xi2, double* centre2, double* scratch) const;
+
+ private:
+  int body_;
+  std::vector<int> sites_;
+  double omega_;
+};
+
+}  // namespace hrp2::cost

@@ -1,0 +1,83 @@
+// offboard/cost/frame_terms.cpp — site position, placement, uprightness.
+#include "offboard/cost/frame_terms.h"
+
+#include <algorithm>
+
+#include "offboard/cost/so3.h"
+
+namespace hrp2::cost {
+
+SitePositionTerm::SitePositionTerm(std::string name, const mjModel* m, int site, Norm norm)
+    : Term(std::move(name), 3, 0, m->nv, norm), site_(site) {}
+
+void SitePositionTerm::residual(const TermContext& c, const TermParams& p, double* r, double* J) const {
+  const double* x = c.d->site_xpos + 3 * site_;
+  for (int i = 0; i < 3; ++i) r[i] = x[i] - p.target[static_cast<std::size_t>(i)];
+  if (J != nullptr) mj_jacSite(c.m, c.d, J, nullptr, site_);
+}
+
+SitePlacementTerm::SitePlacementTerm(std::string name, const mjModel* m, int site, double orientation_scale,
+                                     Norm norm)
+    : Term(std::move(name), 6, 0, m->nv, norm), site_(site), rot_scale_(orientation_scale) {}
+
+void SitePlacementTerm::captureInitial(const mjModel* /*m*/, mjData* d, TermParams& p) const {
+  p.ref.resize(12);
+  std::copy(d->site_xpos + 3 * site_, d->site_xpos + 3 * site_ + 3, p.ref.begin());
+  std::copy(d->site_xmat + 9 * site_, d->site_xmat + 9 * site_ + 9, p.ref.begin() + 3);
+}
+
+void SitePlacementTerm::residual(const TermContext& c, const TermParams& p, double* r, double* J) const {
+  const int nv = c.m->nv;
+  const double* x = c.d->site_xpos + 3 * site_;
+  const double* R = c.d->site_xmat + 9 * site_;
+  const double* p0 = p.ref.data();
+  const double* R0 = p.ref.data() + 3;
+  for (int i = 0; i < 3; ++i) r[i] = x[i] - p0[i];
+  double E[9];  // R0ᵀ R
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      double s = 0;
+      for (int k = 0; k < 3; ++k) s += R0[3 * k + i] * R[3 * k + j];
+      E[3 * i + j] = s;
+    }
+  double th[3];
+  so3Log(E, th);
+  for (int i = 0; i < 3; ++i) r[3 + i] = rot_scale_ * th[i];
+  if (J == nullptr) return;
+  double* jacr = c.scratch;  // 3 x nv
+  mj_jacSite(c.m, c.d, J, jacr, site_);
+  double Ji[9], M[9];  // M = rot_scale Jr⁻¹(θ) Rᵀ
+  so3RightJacobianInverse(th, Ji);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      double s = 0;
+      for (int k = 0; k < 3; ++k) s += Ji[3 * i + k] * R[3 * j + k];
+      M[3 * i + j] = rot_scale_ * s;
+    }
+  double* Jr = J + 3 * nv;
+  for (int i = 0; i < 3; ++i)
+    for (int col = 0; col < nv; ++col)
+      Jr[i * nv + col] = M[3 * i] * jacr[col] + M[3 * i + 1] * jacr[nv + col] + M[3 * i + 2] * jacr[2 * nv + col];
+}
+
+UprightTerm::UprightTerm(std::string name, const mjModel* m, int site, Norm norm)
+    : Term(std::move(name), 2, 0, m->nv, norm), site_(site) {}
+
+void UprightTerm::residual(const TermContext& c, const TermParams& /*p*/, double* r, double* J) const {
+  const int nv = c.m->nv;
+  const double* R = c.d->site_xmat + 9 * site_;
+  const double z[3] = {R[2], R[5], R[8]};  // the site's z axis in the world
+  r[0] = z[0];
+  r[1] = z[1];
+  if (J == nullptr) return;
+  double* jacr = c.scratch;
+  mj_jacSite(c.m, c.d, nullptr, jacr, site_);
+  // dz = ω × z = -[z]× ω: row 0 = (0, z2, -z1)·ω, row 1 = (-z2, 0, z0)·ω
+  for (int col = 0; col < nv; ++col) {
+    const double wx = jacr[col], wy = jacr[nv + col], wz = jacr[2 * nv + col];
+    J[col] = wy * z[2] - wz * z[1];
+    J[nv + col] = wz * z[0] - wx * z[2];
+  }
+}
+
+}  // namespace hrp2::cost

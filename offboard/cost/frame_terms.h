@@ -1,0 +1,56 @@
+// offboard/cost/frame_terms.h — terms on the placement of a site.
+//
+// Owns the residuals on one frame (an MJCF site) of the robot:
+//   SitePositionTerm     r = p_site - target (3): a hand to its target;
+//                        the target is movable at run time.
+//   SitePlacementTerm    r = (p - p0, log(R0ᵀ R)) (6): a foot held at its
+//                        initial placement p0, R0 (captured at task start
+//                        unless given), position and orientation scaled
+//                        separately.
+//   UprightTerm          r = (R e_z)_xy (2): the site's z axis vertical
+//                        (torso, waist).
+// Jacobians are analytic from mj_jacSite on the dq block: jacp for
+// positions; for orientations Jr⁻¹(log R0ᵀR) Rᵀ jacr and -[R e_z]× jacr.
+#pragma once
+
+#include <array>
+
+#include "offboard/cost/term.h"
+
+namespace hrp2::cost {
+
+class SitePositionTerm final : public Term {
+ public:
+  SitePositionTerm(std::string name, const mjModel* m, int site, Norm norm);
+  bool hasTarget() const noexcept override { return true; }
+  void residual(const TermContext& c, const TermParams& p, double* r, double* J) const override;
+  int site() const noexcept { return site_; }
+
+ private:
+  int site_;
+};
+
+class SitePlacementTerm final : public Term {
+ public:
+  // orientation_scale multiplies the rotation residual (rad) relative to
+  // the position one (m). ref (12: p0, R0) is captured unless given.
+  SitePlacementTerm(std::string name, const mjModel* m, int site, double orientation_scale, Norm norm);
+  void residual(const TermContext& c, const TermParams& p, double* r, double* J) const override;
+  void captureInitial(const mjModel* m, mjData* d, TermParams& p) const override;
+  int site() const noexcept { return site_; }
+
+ private:
+  int site_;
+  double rot_scale_;
+};
+
+class UprightTerm final : public Term {
+ public:
+  UprightTerm(std::string name, const mjModel* m, int site, Norm norm);
+  void residual(const TermContext& c, const TermParams& p, double* r, double* J) const override;
+
+ private:
+  int site_;
+};
+
+}  // namespace hrp2::cost

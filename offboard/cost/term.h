@@ -1,0 +1,71 @@
+// offboard/cost/term.h — one residual term of a cost: r(x, u) and ∂r/∂(x, u).
+//
+// Owns the interface every cost term implements and the parameters that
+// may change while the solver runs (per phase of a task, or when the
+// operator moves a target): the weight and, for terms that track a point,
+// the target. A term's Jacobian is given in the space z = [dq (nv),
+// dv (nv), da (na), du (nu)] — the solver's tangent state followed by its
+// controls — restricted to one contiguous column block [col0, col0 + width)
+// that the term declares, so kinematic terms cost O(nv) and not O(ndx + nu).
+// Terms are immutable after construction and evaluated concurrently from
+// several threads; everything mutable lives in TermParams and the caller's
+// scratch.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+
+#include "offboard/cost/norm.h"
+
+namespace hrp2::cost {
+
+struct TermParams {
+  double weight = 0;
+  std::array<double, 3> target{};  // used by terms with hasTarget()
+  std::vector<double> ref;         // a term's own reference (initial placement, posture), sized at set-up
+};
+
+struct TermContext {
+  const mjModel* m = nullptr;
+  mjData* d = nullptr;        // position and velocity stages computed
+  const double* u = nullptr;  // the solver's controls (null at the terminal knot)
+  double* scratch = nullptr;  // kScratchPerNv * nv doubles
+  static constexpr int kScratchPerNv = 12;
+};
+
+class Term {
+ public:
+  Term(std::string name, int dim, int col0, int width, Norm norm)
+      : name_(std::move(name)), dim_(dim), col0_(col0), width_(width), norm_(norm) {}
+  virtual ~Term() = default;
+
+  const std::string& name() const noexcept { return name_; }
+  int dim() const noexcept { return dim_; }
+  int col0() const noexcept { return col0_; }
+  int width() const noexcept { return width_; }
+  const Norm& norm() const noexcept { return norm_; }
+  // Terms on controls are skipped at the terminal knot.
+  virtual bool needsControls() const noexcept { return false; }
+  // Terms that track a point expose it as a target (movable at run time).
+  virtual bool hasTarget() const noexcept { return false; }
+  // Name operators use to move the target ("right_hand"); the term name by default.
+  const std::string& targetName() const noexcept { return target_name_.empty() ? name_ : target_name_; }
+  void setTargetName(std::string n) { target_name_ = std::move(n); }
+
+  // r (dim) and, when J is not null, ∂r/∂z on the term's block (dim x width, row-major).
+  virtual void residual(const TermContext& c, const TermParams& p, double* r, double* J) const = 0;
+  // Called once at task start with the initial state's stages computed:
+  // terms whose reference is "the initial placement" record it in p.
+  virtual void captureInitial(const mjModel* /*m*/, mjData* /*d*/, TermParams& /*p*/) const {}
+
+ private:
+  std::string name_;
+  std::string target_name_;
+  int dim_, col0_, width_;
+  Norm norm_;
+};
+
+}  // namespace hrp2::cost

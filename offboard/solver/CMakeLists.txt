@@ -1,0 +1,14 @@
+# offboard/solver: control-limited iLQR on MuJoCo (hrp2_solver).
+add_library(hrp2_solver
+  mujoco_support.cpp
+  thread_pool.cpp
+  state_space.cpp
+  control_map.cpp
+  box_qp.cpp
+  backward_pass.cpp
+  fd_dynamics.cpp
+  rollout.cpp
+  ilqr.cpp)
+target_include_directories(hrp2_solver PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hrp2_solver PUBLIC mujoco::mujoco hrp2_rtcore Threads::Threads PRIVATE Eigen3::Eigen)
+hrp2_target_defaults(hrp2_solver)

@@ -1,0 +1,307 @@
+// offboard/solver/ilqr.cpp — the iteration: derivatives, backward pass, line search.
+#include "offboard/solver/ilqr.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace hrp2::solver {
+namespace {
+
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+Ilqr::Ilqr(const mjModel* m, const ControlMap& controls, const Objective& objective, const IlqrSettings& s)
+    : m_(m),
+      controls_(controls),
+      objective_(objective),
+      s_(s),
+      space_(StateSpace::of(m)),
+      pool_(s.threads),
+      bp_(2 * m->nv + m->na, controls.nu(), s.knots),
+      reg_(s.regularization) {}
+
+Ilqr::~Ilqr() = default;
+
+Expected<std::unique_ptr<Ilqr>> Ilqr::create(const mjModel* m, const ControlMap& controls,
+                                             const Objective& objective, const IlqrSettings& s) {
+  mj::installHandlers();
+  if (s.knots < 1) return makeError("solver: knots must be at least 1");
+  if (s.derivative_skip < 1) return makeError("solver: derivative_skip must be at least 1");
+  if (s.linesearch_steps < 1) return makeError("solver: linesearch_steps must be at least 1");
+  if (m->opt.integrator == mjINT_RK4) return makeError("solver: the RK4 integrator has no FD derivatives in MuJoCo");
+  if (controls.nu() < 1) return makeError("solver: no controls");
+  for (int c = 0; c < controls.nu(); ++c) {
+    const int a = controls.actuator[static_cast<std::size_t>(c)];
+    if (a < 0 || a >= m->nu) return makeError("solver: control " + std::to_string(c) + " names no actuator");
+  }
+  if (static_cast<int>(controls.hold.size()) != m->nu) return makeError("solver: ControlMap.hold must have m->nu entries");
+
+  std::unique_ptr<Ilqr> p(new Ilqr(m, controls, objective, s));
+  const StateSpace& sp = p->space_;
+  const int nu = controls.nu(), N = s.knots, ndx = sp.ndx, nx = sp.nx;
+  const int nterms = objective.numTerms();
+
+  p->workers_.resize(static_cast<std::size_t>(p->pool_.size()));
+  for (auto& w : p->workers_) {
+    auto d = mj::makeData(m);
+    if (!d) return d.error();
+    w.d = std::move(d.value());
+    w.ws = objective.makeWorkspace();
+    // fd: state, next, next_plus, next_minus (nx each), column (ndx), warmstart (nv), ctrl (m->nu);
+    // rollout: dx (ndx), ctrl (m->nu)
+    w.buf.assign(static_cast<std::size_t>(4 * nx + 2 * ndx + m->nv + 2 * m->nu), 0.0);
+    double* b = w.buf.data();
+    w.fd.state = b;
+    b += nx;
+    w.fd.next = b;
+    b += nx;
+    w.fd.next_plus = b;
+    b += nx;
+    w.fd.next_minus = b;
+    b += nx;
+    w.fd.column = b;
+    b += ndx;
+    w.fd.warmstart = b;
+    b += m->nv;
+    w.fd.ctrl = b;
+    b += m->nu;
+    w.ro.dx = b;
+    b += ndx;
+    w.ro.ctrl = b;
+  }
+  auto alloc = [&](Trajectory& t) {
+    t.allocate(N, nx, nu, m->nv, nterms);
+    t.dt = m->opt.timestep;
+  };
+  alloc(p->nominal_);
+  p->candidates_.resize(static_cast<std::size_t>(p->pool_.size()));
+  for (auto& t : p->candidates_) alloc(t);
+  p->x_ref_.assign(static_cast<std::size_t>((N + 1) * nx), 0.0);
+  p->u_ref_.assign(static_cast<std::size_t>(N * nu), 0.0);
+  p->K_ref_.assign(static_cast<std::size_t>(N * nu * ndx), 0.0);
+  p->x0_.assign(static_cast<std::size_t>(nx), 0.0);
+  p->warmstart0_.assign(static_cast<std::size_t>(m->nv), 0.0);
+  p->interp_scratch_.assign(static_cast<std::size_t>(ndx), 0.0);
+  p->deriv_.allocate(ndx, nu, N);
+  p->alphas_.resize(static_cast<std::size_t>(s.linesearch_steps));
+  for (int i = 0; i < s.linesearch_steps; ++i) {
+    const double e = s.linesearch_steps == 1 ? 0.0 : s.linesearch_min_log10 * i / (s.linesearch_steps - 1);
+    p->alphas_[static_cast<std::size_t>(i)] = std::pow(10.0, e);
+  }
+  return p;
+}
+
+Status Ilqr::rolloutNominal(const RolloutPolicy& pol) {
+  Worker& w = workers_[0];
+  const double* x0 = x0_.data();
+  Status st = mj::guarded("solver rollout", [&] {
+    rollout(m_, w.d.get(), controls_, objective_, *w.ws, x0, warmstart0_.data(), pol, nominal_, w.ro);
+  });
+  if (!st) return st;
+  if (nominal_.diverged) return makeError("solver: the nominal rollout diverged (non-finite state or bad acceleration)");
+  return Status::Ok();
+}
+
+Status Ilqr::reset(const double* x0, double t0, const double* u) {
+  const int nu = controls_.nu();
+  for (int k = 0; k < s_.knots; ++k) std::copy(u, u + nu, u_ref_.data() + static_cast<std::ptrdiff_t>(k) * nu);
+  return resetWithControls(x0, t0, u_ref_.data());
+}
+
+Status Ilqr::resetWithControls(const double* x0, double t0, const double* U) {
+  const int nu = controls_.nu();
+  if (U != u_ref_.data()) std::copy(U, U + static_cast<std::ptrdiff_t>(s_.knots) * nu, u_ref_.begin());
+  std::copy(x0, x0 + space_.nx, x0_.begin());
+  std::fill(warmstart0_.begin(), warmstart0_.end(), 0.0);
+  nominal_.t0 = t0;
+  has_gains_ = false;
+  reg_.reset();
+  std::fill(bp_.kMutable(0), bp_.kMutable(0) + static_cast<std::ptrdiff_t>(s_.knots) * nu, 0.0);
+  RolloutPolicy pol;
+  pol.u_ref = u_ref_.data();
+  return rolloutNominal(pol);
+}
+
+Status Ilqr::shift(const double* x0, double t0) {
+  const int N = s_.knots, nu = controls_.nu(), nx = space_.nx, ndx = space_.ndx, nv = m_->nv;
+  const double dt = nominal_.dt, t_prev = nominal_.t0;
+  for (int k = 0; k <= N; ++k) {
+    const double s = (t0 + k * dt - t_prev) / dt;
+    int i = static_cast<int>(std::floor(s));
+    double f = s - i;
+    if (i < 0) {
+      i = 0;
+      f = 0;
+    }
+    double* xr = x_ref_.data() + static_cast<std::ptrdiff_t>(k) * nx;
+    if (i >= N) {
+      std::copy(nominal_.xAt(N), nominal_.xAt(N) + nx, xr);
+    } else {
+      stateInterpolate(m_, nominal_.xAt(i), nominal_.xAt(i + 1), f, xr, interp_scratch_.data());
+    }
+    if (k == N) break;
+    double* ur = u_ref_.data() + static_cast<std::ptrdiff_t>(k) * nu;
+    const int i0 = std::min(i, N - 1), i1 = std::min(i + 1, N - 1);
+    const double fu = i >= N - 1 ? 0.0 : f;
+    for (int c = 0; c < nu; ++c) ur[c] = (1 - fu) * nominal_.uAt(i0)[c] + fu * nominal_.uAt(i1)[c];
+    const int ik = std::min(static_cast<int>(std::lround(s < 0 ? 0 : s)), N - 1);
+    std::copy(bp_.K(ik), bp_.K(ik) + static_cast<std::ptrdiff_t>(nu) * ndx,
+              K_ref_.data() + static_cast<std::ptrdiff_t>(k) * nu * ndx);
+    if (k == 0) {
+      const int iw = std::min(static_cast<int>(std::lround(s < 0 ? 0 : s)), N - 1);
+      std::copy(nominal_.warmstartAt(iw), nominal_.warmstartAt(iw) + nv, warmstart0_.begin());
+    }
+  }
+  // Shift the feedforward too (box-QP warm start).
+  for (int k = 0; k < N; ++k) {
+    const double s = (t0 + k * dt - t_prev) / dt;
+    const int ik = std::clamp(static_cast<int>(std::lround(s)), 0, N - 1);
+    if (ik > k) std::copy(bp_.k(ik), bp_.k(ik) + nu, bp_.kMutable(k));  // reads ahead of the writes
+  }
+  std::copy(x0, x0 + nx, x0_.begin());
+  nominal_.t0 = t0;
+  RolloutPolicy pol;
+  pol.u_ref = u_ref_.data();
+  if (s_.warmstart_feedback && has_gains_) {
+    pol.x_ref = x_ref_.data();
+    pol.K = K_ref_.data();
+  }
+  return rolloutNominal(pol);
+}
+
+bool Ilqr::isFdKnot(int k) const noexcept {
+  return s_.derivative_skip <= 1 || k % s_.derivative_skip == 0 || k == s_.knots - 1;
+}
+
+void Ilqr::computeDerivatives() {
+  const int N = s_.knots;
+  pool_.parallelFor(N + 1, [&](int k, int wi) {
+    Worker& w = workers_[static_cast<std::size_t>(wi)];
+    mjData* d = w.d.get();
+    setState(m_, d, nominal_.xAt(k));
+    d->time = nominal_.timeAt(k);
+    const bool terminal = k == N;
+    if (!terminal) {
+      controls_.apply(nominal_.uAt(k), d->ctrl);
+      std::copy(nominal_.warmstartAt(k), nominal_.warmstartAt(k) + m_->nv, d->qacc_warmstart);
+    }
+    mj_fwdPosition(m_, d);
+    mj_fwdVelocity(m_, d);
+    const KnotInfo info{k, d->time, terminal};
+    objective_.derivatives(m_, d, terminal ? nullptr : nominal_.uAt(k), info, deriv_.costAt(k), *w.ws);
+    if (!terminal && isFdKnot(k)) {
+      transitionDerivatives(m_, d, controls_, s_.fd, deriv_.Aat(k), deriv_.Bat(k), w.fd);
+    }
+  });
+  interpolateSkipped();
+}
+
+void Ilqr::interpolateSkipped() {
+  if (s_.derivative_skip <= 1) return;
+  const int N = s_.knots;
+  const std::ptrdiff_t nA = static_cast<std::ptrdiff_t>(space_.ndx) * space_.ndx;
+  const std::ptrdiff_t nB = static_cast<std::ptrdiff_t>(space_.ndx) * controls_.nu();
+  int prev = 0;
+  for (int k = 1; k < N; ++k) {
+    if (!isFdKnot(k)) continue;
+    for (int j = prev + 1; j < k; ++j) {
+      const double f = static_cast<double>(j - prev) / (k - prev);
+      const double *A0 = deriv_.Aat(prev), *A1 = deriv_.Aat(k), *B0 = deriv_.Bat(prev), *B1 = deriv_.Bat(k);
+      double *A = deriv_.Aat(j), *B = deriv_.Bat(j);
+      for (std::ptrdiff_t i = 0; i < nA; ++i) A[i] = (1 - f) * A0[i] + f * A1[i];
+      for (std::ptrdiff_t i = 0; i < nB; ++i) B[i] = (1 - f) * B0[i] + f * B1[i];
+    }
+    prev = k;
+  }
+}
+
+Expected<IterationStats> Ilqr::iterate() {
+  IterationStats st;
+  const auto t_start = std::chrono::steady_clock::now();
+  st.cost_before = nominal_.total;
+
+  // 1. Derivatives.
+  Status ds = mj::guarded("solver derivatives", [&] { computeDerivatives(); });
+  if (!ds) return ds.error();
+  st.derivatives_ms = msSince(t_start);
+
+  // 2. Backward pass, raising λ until Q_uu + λI is positive definite.
+  const auto t_bp = std::chrono::steady_clock::now();
+  bool ok = false;
+  for (;;) {
+    ++st.backward_attempts;
+    st.lambda = reg_.lambda();
+    ok = bp_.run(deriv_, nominal_.u.data(), controls_.lower.data(), controls_.upper.data(), reg_.lambda(), s_.box_qp);
+    if (ok) break;
+    if (!reg_.increase()) break;
+  }
+  st.backward_ms = msSince(t_bp);
+  if (!ok) {
+    st.backward_failed = true;
+    st.total_ms = msSince(t_start);
+    st.cost_after = nominal_.total;
+    return st;
+  }
+  has_gains_ = true;
+  st.clamped = bp_.clampedControls();
+
+  // 3. Line search, `threads` step sizes per round.
+  const auto t_ls = std::chrono::steady_clock::now();
+  const int T = pool_.size();
+  const int n_alpha = static_cast<int>(alphas_.size());
+  int best = -1;
+  double best_cost = std::numeric_limits<double>::infinity();
+  Status ls_status = Status::Ok();
+  for (int first = 0; first < n_alpha && best < 0; first += T) {
+    const int n = std::min(T, n_alpha - first);
+    ls_status = mj::guarded("solver line search", [&] {
+      pool_.parallelFor(n, [&](int i, int wi) {
+        Worker& w = workers_[static_cast<std::size_t>(wi)];
+        Trajectory& c = candidates_[static_cast<std::size_t>(i)];
+        c.t0 = nominal_.t0;
+        RolloutPolicy pol;
+        pol.x_ref = nominal_.x.data();
+        pol.u_ref = nominal_.u.data();
+        pol.k = bp_.k(0);
+        pol.K = bp_.K(0);
+        pol.alpha = alphas_[static_cast<std::size_t>(first + i)];
+        rollout(m_, w.d.get(), controls_, objective_, *w.ws, nominal_.xAt(0), warmstart0_.data(), pol, c, w.ro);
+      });
+    });
+    if (!ls_status) return ls_status.error();
+    st.rollouts += n;
+    for (int i = 0; i < n; ++i) {
+      const Trajectory& c = candidates_[static_cast<std::size_t>(i)];
+      if (c.diverged) continue;
+      const double alpha = alphas_[static_cast<std::size_t>(first + i)];
+      const double expected = -bp_.expectedChange(alpha);
+      const double actual = nominal_.total - c.total;
+      const double z = expected > 0 ? actual / expected : (actual > 0 ? 1.0 : -1.0);
+      if (z > s_.accept_ratio && c.total < best_cost) {
+        best = i;
+        best_cost = c.total;
+        st.alpha = alpha;
+        st.expected = expected;
+      }
+    }
+  }
+  if (best >= 0) {
+    std::swap(nominal_, candidates_[static_cast<std::size_t>(best)]);
+    st.accepted = true;
+    reg_.decrease();
+  } else {
+    st.expected = -bp_.expectedChange(alphas_.back());
+    reg_.increase();
+  }
+  st.cost_after = nominal_.total;
+  st.linesearch_ms = msSince(t_ls);
+  st.total_ms = msSince(t_start);
+  return st;
+}
+
+}  // namespace hrp2::solver

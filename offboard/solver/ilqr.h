@@ -1,0 +1,140 @@
+// offboard/solver/ilqr.h — control-limited iLQR on MuJoCo dynamics.
+//
+// Owns the solver: a nominal trajectory over N knots of one physics step
+// each (the model's timestep is the knot spacing), and one iteration =
+//   1. derivatives  — per knot, in parallel on the thread pool: A, B by
+//      finite differences (fd_dynamics.h; optionally only every s-th knot,
+//      A and B interpolated between) and the cost's Gauss-Newton l_x, l_u,
+//      l_xx, l_uu, l_ux (objective.h);
+//   2. backward pass — the box-QP Riccati sweep (backward_pass.h), retried
+//      with a larger λ while Q_uu + λI is not positive definite;
+//   3. line search  — rollouts of u = u + α k + K (x ⊖ x_nom) for
+//      α ∈ 10^linspace(0, -3, 11), `threads` of them at a time in parallel;
+//      a step is accepted when actual / expected improvement > accept_ratio,
+//      the cheapest accepted one of the first round that has any wins.
+// λ follows regularization.h (decrease on acceptance, increase otherwise).
+// shift() warm-starts a new horizon from the previous solution moved in
+// time (states interpolated on the manifold, controls linearly, gains held)
+// and rolled out with its feedback from the new initial state.
+// Everything is allocated in create(); iterate() and shift() do not
+// allocate. One Ilqr is used by one thread at a time.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+
+#include "offboard/solver/backward_pass.h"
+#include "offboard/solver/control_map.h"
+#include "offboard/solver/derivative_store.h"
+#include "offboard/solver/fd_dynamics.h"
+#include "offboard/solver/mujoco_support.h"
+#include "offboard/solver/objective.h"
+#include "offboard/solver/regularization.h"
+#include "offboard/solver/rollout.h"
+#include "offboard/solver/state_space.h"
+#include "offboard/solver/thread_pool.h"
+#include "offboard/solver/trajectory.h"
+#include "rt/error.h"
+
+namespace hrp2::solver {
+
+struct IlqrSettings {
+  int knots = 25;          // N transitions of one physics step (model timestep) each
+  int threads = 0;         // 0: one per hardware thread
+  FdSettings fd;
+  int derivative_skip = 1; // finite differences every s-th knot (and the last); s = 1: all
+  RegularizationSettings regularization;
+  BoxQPSettings box_qp;
+  int linesearch_steps = 11;         // α = 10^linspace(0, linesearch_min_log10, steps)
+  double linesearch_min_log10 = -3;
+  double accept_ratio = 0.0;         // z = actual / expected > accept_ratio
+  bool warmstart_feedback = true;    // shift(): roll the previous policy out with its gains
+};
+
+struct IterationStats {
+  bool accepted = false;
+  bool backward_failed = false;  // λ hit λ_max without a positive-definite Q_uu
+  double alpha = 0;
+  double cost_before = 0;
+  double cost_after = 0;
+  double expected = 0;           // expected decrease of the accepted (or last tried) α
+  double lambda = 0;             // λ used by the backward pass
+  int backward_attempts = 0;
+  int rollouts = 0;
+  int clamped = 0;               // clamped controls summed over knots
+  double derivatives_ms = 0, backward_ms = 0, linesearch_ms = 0, total_ms = 0;
+};
+
+class Ilqr {
+ public:
+  static Expected<std::unique_ptr<Ilqr>> create(const mjModel* m, const ControlMap& controls,
+                                                const Objective& objective, const IlqrSettings& settings);
+  ~Ilqr();
+  Ilqr(const Ilqr&) = delete;
+  Ilqr& operator=(const Ilqr&) = delete;
+
+  // A fresh problem: x0 (nx) at time t0, constant controls u (nu) on every
+  // knot, or per-knot controls U (N x nu). Rolls the nominal out; no gains.
+  Status reset(const double* x0, double t0, const double* u);
+  Status resetWithControls(const double* x0, double t0, const double* U);
+  // Warm start: the horizon now starts at t0 from x0 (see the header note).
+  Status shift(const double* x0, double t0);
+  // One iteration. An Error only for MuJoCo errors; a rejected step is a
+  // normal outcome (stats.accepted false).
+  Expected<IterationStats> iterate();
+
+  const Trajectory& nominal() const noexcept { return nominal_; }
+  bool hasGains() const noexcept { return has_gains_; }
+  // K_k (nu x ndx) and k_k (nu) of the last backward pass (zero before one).
+  const double* gain(int k) const noexcept { return bp_.K(k); }
+  const double* feedforward(int k) const noexcept { return bp_.k(k); }
+  const DerivativeStore& derivatives() const noexcept { return deriv_; }
+
+  const mjModel* model() const noexcept { return m_; }
+  const ControlMap& controls() const noexcept { return controls_; }
+  const Objective& objective() const noexcept { return objective_; }
+  const IlqrSettings& settings() const noexcept { return s_; }
+  const StateSpace& space() const noexcept { return space_; }
+  int knots() const noexcept { return s_.knots; }
+  int nu() const noexcept { return controls_.nu(); }
+  int threads() const noexcept { return pool_.size(); }
+  double dt() const noexcept { return m_->opt.timestep; }
+  double lambda() const noexcept { return reg_.lambda(); }
+  // mjData of worker 0, for callers that want to evaluate on the model.
+  mjData* scratchData() noexcept { return workers_[0].d.get(); }
+  ObjectiveWorkspace& scratchWorkspace() noexcept { return *workers_[0].ws; }
+
+ private:
+  struct Worker {
+    mj::DataPtr d;
+    std::unique_ptr<ObjectiveWorkspace> ws;
+    std::vector<double> buf;  // scratch for FD and rollouts
+    FdScratch fd;
+    RolloutScratch ro;
+  };
+  Ilqr(const mjModel* m, const ControlMap& controls, const Objective& objective, const IlqrSettings& s);
+  Status rolloutNominal(const RolloutPolicy& p);
+  void computeDerivatives();
+  void interpolateSkipped();
+  bool isFdKnot(int k) const noexcept;
+
+  const mjModel* m_;
+  ControlMap controls_;
+  const Objective& objective_;
+  IlqrSettings s_;
+  StateSpace space_;
+  ThreadPool pool_;
+  std::vector<Worker> workers_;
+  Trajectory nominal_;
+  std::vector<Trajectory> candidates_;  // one per thread (a line-search round)
+  std::vector<double> x0_, x_ref_, u_ref_, K_ref_, warmstart0_, interp_scratch_;
+  std::vector<double> alphas_;
+  DerivativeStore deriv_;
+  BackwardPass bp_;
+  Regularization reg_;
+  bool has_gains_ = false;
+};
+
+}  // namespace hrp2::solver
