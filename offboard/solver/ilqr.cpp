@@ -96,6 +96,20 @@ Expected<std::unique_ptr<Ilqr>> Ilqr::create(const mjModel* m, const ControlMap&
   return p;
 }
 
+void Ilqr::clearErrors() noexcept {
+  for (auto& w : workers_) {
+    if (w.failed) mj_resetData(m_, w.d.get());  // its state is unknown after an engine error
+    w.failed = false;
+    w.error.text[0] = 0;
+  }
+}
+
+Error Ilqr::workerError(const char* what) const {
+  for (const auto& w : workers_)
+    if (w.failed) return makeError(std::string(what) + ": MuJoCo error: " + w.error.text);
+  return makeError(std::string(what) + ": MuJoCo error");
+}
+
 Status Ilqr::rolloutNominal(const RolloutPolicy& pol) {
   Worker& w = workers_[0];
   const double* x0 = x0_.data();
@@ -178,10 +192,22 @@ bool Ilqr::isFdKnot(int k) const noexcept {
   return s_.derivative_skip <= 1 || k % s_.derivative_skip == 0 || k == s_.knots - 1;
 }
 
-void Ilqr::computeDerivatives() {
+bool Ilqr::computeDerivatives() {
   const int N = s_.knots;
   pool_.parallelFor(N + 1, [&](int k, int wi) {
     Worker& w = workers_[static_cast<std::size_t>(wi)];
+    auto body = [&] { knotDerivatives(k, w); };
+    if (!mj::guardedCall(body, w.error)) w.failed = true;
+  });
+  for (auto& w : workers_)
+    if (w.failed) return false;
+  interpolateSkipped();
+  return true;
+}
+
+void Ilqr::knotDerivatives(int k, Worker& w) {
+  const int N = s_.knots;
+  {
     mjData* d = w.d.get();
     setState(m_, d, nominal_.xAt(k));
     d->time = nominal_.timeAt(k);
@@ -197,8 +223,7 @@ void Ilqr::computeDerivatives() {
     if (!terminal && isFdKnot(k)) {
       transitionDerivatives(m_, d, controls_, s_.fd, deriv_.Aat(k), deriv_.Bat(k), w.fd);
     }
-  });
-  interpolateSkipped();
+  }
 }
 
 void Ilqr::interpolateSkipped() {
@@ -226,8 +251,8 @@ Expected<IterationStats> Ilqr::iterate() {
   st.cost_before = nominal_.total;
 
   // 1. Derivatives.
-  Status ds = mj::guarded("solver derivatives", [&] { computeDerivatives(); });
-  if (!ds) return ds.error();
+  clearErrors();
+  if (!computeDerivatives()) return workerError("solver derivatives");
   st.derivatives_ms = msSince(t_start);
 
   // 2. Backward pass, raising λ until Q_uu + λI is positive definite.
@@ -256,24 +281,25 @@ Expected<IterationStats> Ilqr::iterate() {
   const int n_alpha = static_cast<int>(alphas_.size());
   int best = -1;
   double best_cost = std::numeric_limits<double>::infinity();
-  Status ls_status = Status::Ok();
   for (int first = 0; first < n_alpha && best < 0; first += T) {
     const int n = std::min(T, n_alpha - first);
-    ls_status = mj::guarded("solver line search", [&] {
-      pool_.parallelFor(n, [&](int i, int wi) {
-        Worker& w = workers_[static_cast<std::size_t>(wi)];
-        Trajectory& c = candidates_[static_cast<std::size_t>(i)];
-        c.t0 = nominal_.t0;
-        RolloutPolicy pol;
-        pol.x_ref = nominal_.x.data();
-        pol.u_ref = nominal_.u.data();
-        pol.k = bp_.k(0);
-        pol.K = bp_.K(0);
-        pol.alpha = alphas_[static_cast<std::size_t>(first + i)];
+    pool_.parallelFor(n, [&](int i, int wi) {
+      Worker& w = workers_[static_cast<std::size_t>(wi)];
+      Trajectory& c = candidates_[static_cast<std::size_t>(i)];
+      c.t0 = nominal_.t0;
+      RolloutPolicy pol;
+      pol.x_ref = nominal_.x.data();
+      pol.u_ref = nominal_.u.data();
+      pol.k = bp_.k(0);
+      pol.K = bp_.K(0);
+      pol.alpha = alphas_[static_cast<std::size_t>(first + i)];
+      auto body = [&] {
         rollout(m_, w.d.get(), controls_, objective_, *w.ws, nominal_.xAt(0), warmstart0_.data(), pol, c, w.ro);
-      });
+      };
+      if (!mj::guardedCall(body, w.error)) w.failed = true;
     });
-    if (!ls_status) return ls_status.error();
+    for (auto& w : workers_)
+      if (w.failed) return workerError("solver line search");
     st.rollouts += n;
     for (int i = 0; i < n; ++i) {
       const Trajectory& c = candidates_[static_cast<std::size_t>(i)];

@@ -113,10 +113,15 @@ class Ilqr {
     std::vector<double> buf;  // scratch for FD and rollouts
     FdScratch fd;
     RolloutScratch ro;
+    mj::ErrorText error;
+    bool failed = false;
   };
   Ilqr(const mjModel* m, const ControlMap& controls, const Objective& objective, const IlqrSettings& s);
   Status rolloutNominal(const RolloutPolicy& p);
-  void computeDerivatives();
+  bool computeDerivatives();
+  void knotDerivatives(int k, Worker& w);
+  void clearErrors() noexcept;
+  Error workerError(const char* what) const;
   void interpolateSkipped();
   bool isFdKnot(int k) const noexcept;
 

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdio>
 #include <exception>
 #include <memory>
 #include <string>
@@ -55,15 +56,32 @@ Expected<DataPtr> makeData(const mjModel* m);
 std::uint64_t warningCount() noexcept;
 std::string lastWarning();
 
+// A MuJoCo error message, fixed size (no allocation on the error path).
+struct ErrorText {
+  char text[512] = {0};
+  bool set() const noexcept { return text[0] != 0; }
+};
+
+// Runs fn() (which must keep no objects with non-trivial destructors
+// alive across MuJoCo calls: a guard may leave it by longjmp); returns
+// false with MuJoCo's message in err on an engine error. Allocation-free.
+template <class F>
+bool guardedCall(F& fn, ErrorText& err) noexcept {
+  try {
+    fn();
+    return true;
+  } catch (const MujocoError& e) {
+    std::snprintf(err.text, sizeof(err.text), "%s", e.what());
+    return false;
+  }
+}
+
 // Runs fn(); a MuJoCo error inside becomes an Error naming `what`.
 template <class F>
 Status guarded(const char* what, F&& fn) {
-  try {
-    fn();
-  } catch (const MujocoError& e) {
-    return makeError(std::string(what) + ": MuJoCo error: " + e.what());
-  }
-  return Status::Ok();
+  ErrorText err;
+  if (guardedCall(fn, err)) return Status::Ok();
+  return makeError(std::string(what) + ": MuJoCo error: " + err.text);
 }
 
 }  // namespace hrp2::mj

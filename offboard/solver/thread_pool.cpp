@@ -7,6 +7,8 @@
 // returns once busy_ is zero, so no worker touches the job afterwards.
 #include "offboard/solver/thread_pool.h"
 
+#include "rt/alloc_guard.h"
+
 namespace hrp2::solver {
 
 int ThreadPool::hardwareThreads() noexcept {
@@ -50,7 +52,9 @@ void ThreadPool::workerLoop(int worker) {
       if (stop_) return;
       seen = generation_;
     }
+    if (guard_) rt::alloc_guard::enterRtSection();
     drain(worker);
+    if (guard_) rt::alloc_guard::leaveRtSection();
     bool last = false;
     {
       std::lock_guard lock(m_);
@@ -71,6 +75,7 @@ void ThreadPool::run(int n, Call call, void* ctx) {
     call_ = call;
     ctx_ = ctx;
     n_ = n;
+    guard_ = rt::alloc_guard::inRtSection();
     next_.store(0, std::memory_order_relaxed);
     busy_ = size_ - 1;
     error_ = nullptr;

@@ -7,6 +7,9 @@
 // counter), which balances knots whose contact sets differ in cost. A
 // worker's id is stable for the pool's lifetime: callers index per-thread
 // scratch (mjData, workspaces) by it. One dispatch at a time; not reentrant.
+// A dispatch made inside an allocation-guard section (rt/alloc_guard.h)
+// runs its work inside one on every worker too, so a test that counts heap
+// use around a solver iteration sees the workers' allocations as well.
 #pragma once
 
 #include <atomic>
@@ -58,6 +61,7 @@ class ThreadPool {
   Call call_ = nullptr;
   void* ctx_ = nullptr;
   int n_ = 0;
+  bool guard_ = false;  // the caller was in an alloc-guard section
   std::atomic<int> next_{0};
   std::exception_ptr error_;  // first failure (m_)
 };

@@ -4,3 +4,15 @@ hrp2_add_gtest(solver_core_test
   SOURCES box_qp_test.cpp lq_test.cpp
   LIBS hrp2_solver hrp2_cost Eigen3::Eigen
   LABEL solver)
+hrp2_add_gtest(solver_terms_test
+  SOURCES terms_fd_test.cpp
+  LIBS hrp2_solver hrp2_cost hrp2_policy
+  LABEL solver)
+hrp2_add_gtest(solver_toy_test
+  SOURCES ilqr_toy_test.cpp
+  LIBS hrp2_solver hrp2_cost
+  LABEL solver)
+hrp2_add_gtest(solver_alloc_test
+  SOURCES alloc_test.cpp ${HRP2_ALLOC_INTERPOSER}
+  LIBS hrp2_solver hrp2_cost
+  LABEL solver)
