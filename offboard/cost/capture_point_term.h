@@ -6,7 +6,9 @@
 // centre of the support polygon, taken as the mean of the support sites
 // (the soles). r = ξ_xy - s_xy (2). Jacobian on [dq, dv]: ∂r/∂dq = J_c,xy -
 // mean(J_site,xy) (the term ∂(J_c v)/∂q is dropped, Gauss-Newton style) and
-// ∂r/∂dv = J_c,xy / ω, with J_c from mj_jacSubtreeCom.
+// ∂r/∂dv = J_c,xy / ω, with J_c from mj_jacSubtreeCom. ω is fixed at
+// construction, or (omega <= 0) taken from the CoM height at task start
+// (captureInitial stores it in the parameters).
 #pragma once
 
 #include <vector>
@@ -20,10 +22,16 @@ class CapturePointTerm final : public Term {
   CapturePointTerm(std::string name, const mjModel* m, int root_body, std::vector<int> support_sites,
                    double omega, Norm norm);
   void residual(const TermContext& c, const TermParams& p, double* r, double* J) const override;
-  double omega() const noexcept { return omega_; }
+  void captureInitial(const mjModel* m, mjData* d, TermParams& p) const override;
+  double omega(const TermParams& p) const noexcept { return omega_ > 0 ? omega_ : (p.ref.empty() ? 3.47 : p.ref[0]); }
 
-  // ξ_xy and the support centre for reporting/tests (stages computed).
-  void capturePoint(const mjModel* m, mjData* d, double* xi2, double* centre2, double* scratch) const;
+  // ξ_xy and the support centre for reporting/tests (stages computed);
+  // scratch: 3 nv.
+  void capturePoint(const mjModel* m, mjData* d, const TermParams& p, double* xi2, double* centre2,
+                    double* scratch) const;
+  // Whether a point (x, y) lies inside the convex hull of the support
+  // sites' boxes (site size = half extents, as MJCF box sites), with a margin.
+  bool insideSupport(const mjModel* m, const mjData* d, const double* xy, double margin) const;
 
  private:
   int body_;

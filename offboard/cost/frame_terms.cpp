@@ -60,18 +60,23 @@ void SitePlacementTerm::residual(const TermContext& c, const TermParams& p, doub
       Jr[i * nv + col] = M[3 * i] * jacr[col] + M[3 * i + 1] * jacr[nv + col] + M[3 * i + 2] * jacr[2 * nv + col];
 }
 
-UprightTerm::UprightTerm(std::string name, const mjModel* m, int site, Norm norm)
-    : Term(std::move(name), 2, 0, m->nv, norm), site_(site) {}
+UprightTerm::UprightTerm(std::string name, const mjModel* m, mjtObj type, int id, Norm norm)
+    : Term(std::move(name), 2, 0, m->nv, norm), type_(type), id_(id) {}
 
 void UprightTerm::residual(const TermContext& c, const TermParams& /*p*/, double* r, double* J) const {
   const int nv = c.m->nv;
-  const double* R = c.d->site_xmat + 9 * site_;
+  const bool site = type_ == mjOBJ_SITE;
+  const double* R = site ? c.d->site_xmat + 9 * id_ : c.d->xmat + 9 * id_;
   const double z[3] = {R[2], R[5], R[8]};  // the site's z axis in the world
   r[0] = z[0];
   r[1] = z[1];
   if (J == nullptr) return;
   double* jacr = c.scratch;
-  mj_jacSite(c.m, c.d, nullptr, jacr, site_);
+  if (site) {
+    mj_jacSite(c.m, c.d, nullptr, jacr, id_);
+  } else {
+    mj_jacBody(c.m, c.d, nullptr, jacr, id_);
+  }
   // dz = ω × z = -[z]× ω: row 0 = (0, z2, -z1)·ω, row 1 = (-z2, 0, z0)·ω
   for (int col = 0; col < nv; ++col) {
     const double wx = jacr[col], wy = jacr[nv + col], wz = jacr[2 * nv + col];

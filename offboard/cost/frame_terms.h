@@ -7,8 +7,8 @@
 //                        initial placement p0, R0 (captured at task start
 //                        unless given), position and orientation scaled
 //                        separately.
-//   UprightTerm          r = (R e_z)_xy (2): the site's z axis vertical
-//                        (torso, waist).
+//   UprightTerm          r = (R e_z)_xy (2): the z axis of a site or a
+//                        body vertical (torso, waist).
 // Jacobians are analytic from mj_jacSite on the dq block: jacp for
 // positions; for orientations Jr⁻¹(log R0ᵀR) Rᵀ jacr and -[R e_z]× jacr.
 #pragma once
@@ -46,11 +46,14 @@ class SitePlacementTerm final : public Term {
 
 class UprightTerm final : public Term {
  public:
-  UprightTerm(std::string name, const mjModel* m, int site, Norm norm);
+  // type: mjOBJ_SITE or mjOBJ_BODY.
+  UprightTerm(std::string name, const mjModel* m, mjtObj type, int id, Norm norm);
+  UprightTerm(std::string name, const mjModel* m, int site, Norm norm) : UprightTerm(std::move(name), m, mjOBJ_SITE, site, norm) {}
   void residual(const TermContext& c, const TermParams& p, double* r, double* J) const override;
 
  private:
-  int site_;
+  mjtObj type_;
+  int id_;
 };
 
 }  // namespace hrp2::cost

@@ -16,3 +16,7 @@ hrp2_add_gtest(solver_alloc_test
   SOURCES alloc_test.cpp ${HRP2_ALLOC_INTERPOSER}
   LIBS hrp2_solver hrp2_cost
   LABEL solver)
+hrp2_add_gtest(task_test
+  SOURCES task_test.cpp
+  LIBS hrp2_task hrp2_solver hrp2_cost
+  LABEL solver)

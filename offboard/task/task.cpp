@@ -1,0 +1,122 @@
+// offboard/task/task.cpp — phase schedule, targets, dispatch to the cost.
+#include "offboard/task/task.h"
+
+#include <cmath>
+#include <limits>
+
+namespace hrp2::task {
+
+Task::Task(TaskSpec spec, std::unique_ptr<cost::CostFunction> f, std::vector<PhaseDef> phases, int nu)
+    : spec_(std::move(spec)),
+      f_(std::move(f)),
+      phases_(std::move(phases)),
+      nu_(nu),
+      starts_(phases_.size(), std::numeric_limits<double>::infinity()),
+      ws_(f_->makeWorkspace()),
+      u_zero_(static_cast<std::size_t>(nu), 0.0) {
+  schedule();
+}
+
+void Task::schedule() noexcept {
+  const double inf = std::numeric_limits<double>::infinity();
+  std::fill(starts_.begin(), starts_.end(), inf);
+  starts_[static_cast<std::size_t>(phase_)] = phase_start_;
+  // Later phases start at known times only through a chain of durations.
+  for (int p = phase_; p + 1 < numPhases(); ++p) {
+    const PhaseDef& d = phases_[static_cast<std::size_t>(p)];
+    if (!std::isfinite(d.duration)) break;
+    // A condition may end the phase earlier: its switch time is unknown, but
+    // the duration still bounds it, so the next phase starts no later than that.
+    starts_[static_cast<std::size_t>(p + 1)] = starts_[static_cast<std::size_t>(p)] + d.duration;
+    if (d.condition_term >= 0) break;
+  }
+}
+
+int Task::phaseAt(double t) const noexcept {
+  int p = phase_;
+  while (p + 1 < numPhases() && t >= starts_[static_cast<std::size_t>(p + 1)]) ++p;
+  return p;
+}
+
+double Task::cost(const mjModel* m, mjData* d, const double* u, const solver::KnotInfo& k, double* term_costs,
+                  solver::ObjectiveWorkspace& ws) const {
+  const auto& p = phases_[static_cast<std::size_t>(phaseAt(k.time))].params;
+  return f_->value(m, d, u, k.terminal, p.data(), spec_.terminal_scale, term_costs, static_cast<cost::CostWorkspace&>(ws));
+}
+
+double Task::derivatives(const mjModel* m, mjData* d, const double* u, const solver::KnotInfo& k,
+                         const solver::CostDerivatives& out, solver::ObjectiveWorkspace& ws) const {
+  const auto& p = phases_[static_cast<std::size_t>(phaseAt(k.time))].params;
+  return f_->derivatives(m, d, u, k.terminal, p.data(), spec_.terminal_scale, out,
+                         static_cast<cost::CostWorkspace&>(ws));
+}
+
+void Task::start(const mjModel* m, mjData* d, double t0, const double* u_hold) {
+  for (auto& ph : phases_) {
+    for (int i = 0; i < f_->numTerms(); ++i) {
+      const TermSpec& ts = spec_.terms[static_cast<std::size_t>(i)];
+      cost::TermParams& p = ph.params[static_cast<std::size_t>(i)];
+      const bool from_file = !ts.reference_values.empty() && ts.reference == "values";
+      if (!from_file && ts.type != "control") f_->term(i).captureInitial(m, d, p);
+      if (ts.type == "control" && ts.reference == "holding" && u_hold != nullptr) p.ref.assign(u_hold, u_hold + nu_);
+    }
+  }
+  phase_ = 0;
+  phase_start_ = t0;
+  schedule();
+}
+
+double Task::residualNorm(const mjModel* m, mjData* d, int term, int phase) const {
+  const cost::Term& t = f_->term(term);
+  const cost::TermContext c{m, d, u_zero_.data(), ws_->scratch.data()};
+  t.residual(c, phases_[static_cast<std::size_t>(phase)].params[static_cast<std::size_t>(term)], ws_->r.data(), nullptr);
+  double s = 0;
+  for (int i = 0; i < t.dim(); ++i) s += ws_->r[static_cast<std::size_t>(i)] * ws_->r[static_cast<std::size_t>(i)];
+  return std::sqrt(s);
+}
+
+bool Task::update(const mjModel* m, mjData* d, double t) {
+  bool changed = false;
+  while (phase_ + 1 < numPhases()) {
+    const PhaseDef& p = phases_[static_cast<std::size_t>(phase_)];
+    const double elapsed = t - phase_start_;
+    bool next = elapsed >= p.duration;
+    double switch_time = phase_start_ + p.duration;
+    if (!next && p.condition_term >= 0 && elapsed >= p.min_duration &&
+        residualNorm(m, d, p.condition_term, phase_) < p.condition_below) {
+      next = true;
+      switch_time = t;
+    }
+    if (!next) break;
+    ++phase_;
+    phase_start_ = std::min(switch_time, t);
+    changed = true;
+  }
+  if (changed) schedule();
+  return changed;
+}
+
+Status Task::setTarget(std::string_view name, const std::array<double, 3>& pos) {
+  bool found = false;
+  for (int i = 0; i < f_->numTerms(); ++i) {
+    const cost::Term& t = f_->term(i);
+    if (!t.hasTarget() || t.targetName() != name) continue;
+    found = true;
+    for (int p = phase_; p < numPhases(); ++p) phases_[static_cast<std::size_t>(p)].params[static_cast<std::size_t>(i)].target = pos;
+  }
+  if (!found) {
+    std::string names;
+    for (const auto& n : targetNames()) names += (names.empty() ? "" : ", ") + n;
+    return makeError("task '" + spec_.name + "' has no target named '" + std::string(name) + "' (targets: " + names + ")");
+  }
+  return {};
+}
+
+std::vector<std::string> Task::targetNames() const {
+  std::vector<std::string> names;
+  for (int i = 0; i < f_->numTerms(); ++i)
+    if (f_->term(i).hasTarget()) names.push_back(f_->term(i).targetName());
+  return names;
+}
+
+}  // namespace hrp2::task

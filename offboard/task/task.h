@@ -1,0 +1,89 @@
+// offboard/task/task.h — a task: one set of cost terms, a sequence of phases.
+//
+// Owns what the solver minimises over time (the solver's Objective): one
+// CostFunction (the terms of the task file) and, per phase, its parameters
+// (weights and targets; the paper's multi-contact task is four phases that
+// only move the hand targets). A knot's cost uses the phase active at the
+// knot's time: phases that end after a fixed duration switch inside the
+// horizon; a phase that ends on a condition (a term's residual below a
+// threshold on the measured state) lasts to the end of the horizon until
+// update() sees the condition hold. Operators move targets at run time with
+// setTarget() (the paper's 3D mouse): the new target replaces that target
+// in the current and every later phase. update() and setTarget() are for
+// the MPC thread, between solver iterations; cost() and derivatives() are
+// const and run concurrently on the solver's threads without allocating.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "offboard/cost/cost_function.h"
+#include "offboard/solver/objective.h"
+#include "offboard/task/task_spec.h"
+
+namespace hrp2::task {
+
+struct PhaseDef {
+  std::string name;
+  double duration = 0;          // s (inf: no time limit)
+  int condition_term = -1;      // term index, or -1
+  double condition_below = 0;   // residual norm threshold
+  double min_duration = 0;
+  std::vector<cost::TermParams> params;  // one per term
+};
+
+class Task final : public solver::Objective {
+ public:
+  Task(TaskSpec spec, std::unique_ptr<cost::CostFunction> f, std::vector<PhaseDef> phases, int nu);
+
+  // Objective.
+  int numTerms() const override { return f_->numTerms(); }
+  std::string_view termName(int i) const override { return f_->term(i).name(); }
+  std::unique_ptr<solver::ObjectiveWorkspace> makeWorkspace() const override { return f_->makeWorkspace(); }
+  double cost(const mjModel* m, mjData* d, const double* u, const solver::KnotInfo& k, double* term_costs,
+              solver::ObjectiveWorkspace& ws) const override;
+  double derivatives(const mjModel* m, mjData* d, const double* u, const solver::KnotInfo& k,
+                     const solver::CostDerivatives& out, solver::ObjectiveWorkspace& ws) const override;
+
+  // At the initial state (position and velocity stages computed on d):
+  // captures the terms' initial references in every phase, sets the
+  // control references named "holding" to u_hold (nu), and starts phase 0
+  // at time t0 (task clock, s).
+  void start(const mjModel* m, mjData* d, double t0, const double* u_hold);
+  // Advances phases whose duration has passed or whose condition holds at
+  // the measured state in d (stages computed) at time t. Returns true when
+  // the phase changed.
+  bool update(const mjModel* m, mjData* d, double t);
+  // Moves every target named `name` in the current and later phases.
+  Status setTarget(std::string_view name, const std::array<double, 3>& p);
+  std::vector<std::string> targetNames() const;
+
+  int phase() const noexcept { return phase_; }
+  int numPhases() const noexcept { return static_cast<int>(phases_.size()); }
+  const PhaseDef& phaseDef(int i) const noexcept { return phases_[static_cast<std::size_t>(i)]; }
+  double phaseStart() const noexcept { return phase_start_; }
+  // The phase in force at time t (as the solver sees it after the last update()).
+  int phaseAt(double t) const noexcept;
+  const cost::CostFunction& costFunction() const noexcept { return *f_; }
+  const TaskSpec& spec() const noexcept { return spec_; }
+  // Residual norm of term i at d (stages computed), with phase p's parameters.
+  double residualNorm(const mjModel* m, mjData* d, int term, int phase) const;
+
+ private:
+  void schedule() noexcept;
+
+  TaskSpec spec_;
+  std::unique_ptr<cost::CostFunction> f_;
+  std::vector<PhaseDef> phases_;
+  int nu_;
+  int phase_ = 0;
+  double phase_start_ = 0;
+  std::vector<double> starts_;  // start time of phases phase_.. (inf beyond the time-based chain)
+  std::unique_ptr<cost::CostWorkspace> ws_;  // for update()
+  std::vector<double> u_zero_;
+};
+
+}  // namespace hrp2::task

@@ -1,0 +1,401 @@
+// offboard/task/task_parser.cpp — YAML to TaskSpec, with file:line errors.
+//
+// Every node is checked for its type before it is read, and every mapping
+// for unknown keys, so a typo is reported as what it is instead of being
+// silently ignored. yaml-cpp's own exceptions (syntax errors) are caught at
+// the top and turned into the same one-line form.
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "offboard/task/task_spec.h"
+
+namespace hrp2::task {
+
+Error SourceRef::error(const std::string& field, const std::string& what) const {
+  std::string s = file;
+  if (line > 0) s += ":" + std::to_string(line);
+  s += ": ";
+  // A bare path is quoted as a field; a context that already quotes its
+  // object ("term 'hand', field 'weight'") is printed as it is.
+  if (!field.empty()) s += (field.find('\'') == std::string::npos ? "field '" + field + "'" : field) + ": ";
+  return makeError(s + what);
+}
+
+SourceRef TermSpec::at(const std::string& field) const {
+  SourceRef r = where;
+  auto it = field_line.find(field);
+  if (it != field_line.end()) r.line = it->second;
+  return r;
+}
+
+namespace {
+
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  SourceRef ref(const YAML::Node& n) const { return {file_, n.Mark().line >= 0 ? n.Mark().line + 1 : 0}; }
+  Error err(const YAML::Node& n, const std::string& field, const std::string& what) const {
+    return ref(n).error(field, what);
+  }
+
+  Status requireMap(const YAML::Node& n, const std::string& field) const {
+    if (!n.IsMap()) return err(n, field, "expected a mapping");
+    return {};
+  }
+  Status checkKeys(const YAML::Node& n, const std::string& field, const std::set<std::string>& allowed) const {
+    for (const auto& kv : n) {
+      const std::string key = kv.first.Scalar();
+      if (!allowed.count(key)) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        return err(kv.first, field.empty() ? key : field + "." + key, "unknown field (expected one of: " + list + ")");
+      }
+    }
+    return {};
+  }
+  Status number(const YAML::Node& n, const std::string& field, double& out) const {
+    if (!n.IsScalar()) return err(n, field, "expected a number");
+    try {
+      out = n.as<double>();
+    } catch (const YAML::Exception&) {
+      return err(n, field, "expected a number, got '" + n.Scalar() + "'");
+    }
+    if (std::isnan(out)) return err(n, field, "expected a number, got NaN");
+    return {};
+  }
+  Status positive(const YAML::Node& n, const std::string& field, double& out) const {
+    if (Status s = number(n, field, out); !s) return s;
+    if (!(out > 0)) return err(n, field, "must be positive, got " + n.Scalar());
+    return {};
+  }
+  Status nonNegative(const YAML::Node& n, const std::string& field, double& out) const {
+    if (Status s = number(n, field, out); !s) return s;
+    if (!(out >= 0)) return err(n, field, "must not be negative, got " + n.Scalar());
+    return {};
+  }
+  Status integer(const YAML::Node& n, const std::string& field, int& out) const {
+    if (!n.IsScalar()) return err(n, field, "expected an integer");
+    try {
+      out = n.as<int>();
+    } catch (const YAML::Exception&) {
+      return err(n, field, "expected an integer, got '" + n.Scalar() + "'");
+    }
+    return {};
+  }
+  Status string(const YAML::Node& n, const std::string& field, std::string& out) const {
+    if (!n.IsScalar() || n.Scalar().empty()) return err(n, field, "expected a non-empty string");
+    out = n.Scalar();
+    return {};
+  }
+  Status oneOf(const YAML::Node& n, const std::string& field, const std::set<std::string>& values,
+               std::string& out) const {
+    if (Status s = string(n, field, out); !s) return s;
+    if (!values.count(out)) {
+      std::string list;
+      for (const auto& v : values) list += (list.empty() ? "" : ", ") + v;
+      return err(n, field, "'" + out + "' is not one of: " + list);
+    }
+    return {};
+  }
+  Status strings(const YAML::Node& n, const std::string& field, std::vector<std::string>& out) const {
+    if (!n.IsSequence()) return err(n, field, "expected a list of names");
+    out.clear();
+    for (const auto& e : n) {
+      std::string s;
+      if (Status st = string(e, field, s); !st) return st;
+      out.push_back(s);
+    }
+    return {};
+  }
+  Status numbers(const YAML::Node& n, const std::string& field, std::vector<double>& out) const {
+    if (!n.IsSequence()) return err(n, field, "expected a list of numbers");
+    out.clear();
+    for (const auto& e : n) {
+      double v = 0;
+      if (Status st = number(e, field, v); !st) return st;
+      out.push_back(v);
+    }
+    return {};
+  }
+  Status point(const YAML::Node& n, const std::string& field, std::array<double, 3>& out) const {
+    std::vector<double> v;
+    if (Status st = numbers(n, field, v); !st) return err(n, field, "expected [x, y, z] in metres");
+    if (v.size() != 3) return err(n, field, "expected [x, y, z] (3 numbers), got " + std::to_string(v.size()));
+    out = {v[0], v[1], v[2]};
+    return {};
+  }
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+};
+
+Status parseModel(const Reader& r, const YAML::Node& n, ModelSpec& m) {
+  m.where = r.ref(n);
+  if (Status s = r.requireMap(n, "model"); !s) return s;
+  if (Status s = r.checkKeys(n, "model", {"scene", "actuation", "integrator", "solver_iterations", "contact_timeconst"}); !s)
+    return s;
+  if (n["scene"]) {
+    if (Status s = r.oneOf(n["scene"], "model.scene", {"flat", "table"}, m.scene); !s) return s;
+  }
+  if (n["actuation"]) {
+    if (Status s = r.oneOf(n["actuation"], "model.actuation", {"torque", "position"}, m.actuation); !s) return s;
+  }
+  if (n["integrator"]) {
+    if (Status s = r.oneOf(n["integrator"], "model.integrator", {"euler", "implicit"}, m.integrator); !s) return s;
+  }
+  if (n["solver_iterations"]) {
+    if (Status s = r.integer(n["solver_iterations"], "model.solver_iterations", m.solver_iterations); !s) return s;
+    if (m.solver_iterations < 1) return r.err(n["solver_iterations"], "model.solver_iterations", "must be at least 1");
+  }
+  if (n["contact_timeconst"]) {
+    if (Status s = r.positive(n["contact_timeconst"], "model.contact_timeconst", m.contact_timeconst); !s) return s;
+  }
+  return {};
+}
+
+Status parseControls(const Reader& r, const YAML::Node& n, ControlsSpec& c) {
+  c.where = r.ref(n);
+  if (n.IsScalar()) {
+    if (n.Scalar() != "all") return r.err(n, "controls", "expected 'all', a list of joint names, or {exclude: [...]}");
+    c.all = true;
+    return {};
+  }
+  if (n.IsSequence()) {
+    c.all = false;
+    return r.strings(n, "controls", c.include);
+  }
+  if (Status s = r.requireMap(n, "controls"); !s) return s;
+  if (Status s = r.checkKeys(n, "controls", {"exclude"}); !s) return s;
+  c.all = true;
+  if (n["exclude"]) return r.strings(n["exclude"], "controls.exclude", c.exclude);
+  return {};
+}
+
+const std::set<std::string> kTermTypes = {"site_position", "site_placement", "capture_point", "upright",
+                                          "joint_velocity", "posture", "control"};
+
+Status parseTerm(const Reader& r, const YAML::Node& n, TermSpec& t, int index) {
+  const std::string f = "terms[" + std::to_string(index) + "]";
+  t.where = r.ref(n);
+  if (Status s = r.requireMap(n, f); !s) return s;
+  if (Status s = r.checkKeys(n, f,
+                             {"name", "type", "weight", "norm", "site", "body", "support", "joints", "target",
+                              "target_name", "orientation_scale", "com_height", "reference"});
+      !s)
+    return s;
+  for (const auto& kv : n) t.field_line[kv.first.Scalar()] = kv.first.Mark().line + 1;
+  if (!n["type"]) return r.err(n, f + ".type", "missing (one of site_position, site_placement, capture_point, "
+                                               "upright, joint_velocity, posture, control)");
+  if (Status s = r.oneOf(n["type"], f + ".type", kTermTypes, t.type); !s) return s;
+  if (!n["name"]) return r.err(n, f + ".name", "missing");
+  if (Status s = r.string(n["name"], f + ".name", t.name); !s) return s;
+  auto field = [&](const char* k) { return "term '" + t.name + "', field '" + std::string(k) + "'"; };
+  if (!n["weight"]) return r.err(n, field("weight"), "missing");
+  if (Status s = r.nonNegative(n["weight"], field("weight"), t.weight); !s) return s;
+  if (const auto nn = n["norm"]) {
+    if (nn.IsScalar()) {
+      if (Status s = r.oneOf(nn, field("norm"), {"quadratic", "smooth_l2"}, t.norm.type); !s) return s;
+    } else {
+      if (Status s = r.requireMap(nn, field("norm")); !s) return s;
+      if (Status s = r.checkKeys(nn, field("norm"), {"type", "p"}); !s) return s;
+      if (nn["type"]) {
+        if (Status s = r.oneOf(nn["type"], field("norm.type"), {"quadratic", "smooth_l2"}, t.norm.type); !s) return s;
+      }
+      if (nn["p"]) {
+        if (Status s = r.positive(nn["p"], field("norm.p"), t.norm.p); !s) return s;
+      }
+    }
+  }
+  if (n["site"]) {
+    if (Status s = r.string(n["site"], field("site"), t.site); !s) return s;
+  }
+  if (n["body"]) {
+    if (Status s = r.string(n["body"], field("body"), t.body); !s) return s;
+  }
+  if (n["support"]) {
+    if (Status s = r.strings(n["support"], field("support"), t.support); !s) return s;
+  }
+  if (n["joints"]) {
+    if (n["joints"].IsScalar() && n["joints"].Scalar() == "all") {
+      t.joints.clear();
+    } else if (Status s = r.strings(n["joints"], field("joints"), t.joints); !s) {
+      return s;
+    }
+  }
+  if (n["target"]) {
+    std::array<double, 3> p{};
+    if (Status s = r.point(n["target"], field("target"), p); !s) return s;
+    t.target = p;
+  }
+  if (n["target_name"]) {
+    if (Status s = r.string(n["target_name"], field("target_name"), t.target_name); !s) return s;
+  }
+  if (n["orientation_scale"]) {
+    if (Status s = r.nonNegative(n["orientation_scale"], field("orientation_scale"), t.orientation_scale); !s) return s;
+  }
+  if (n["com_height"]) {
+    if (Status s = r.positive(n["com_height"], field("com_height"), t.com_height); !s) return s;
+  }
+  if (const auto rn = n["reference"]) {
+    if (rn.IsSequence()) {
+      t.reference = "values";
+      if (Status s = r.numbers(rn, field("reference"), t.reference_values); !s) return s;
+    } else if (Status s = r.oneOf(rn, field("reference"), {"initial", "zero", "holding"}, t.reference); !s) {
+      return s;
+    }
+  }
+  // Fields each type needs.
+  auto need = [&](const std::string& v, const char* k) -> Status {
+    if (v.empty()) return r.err(n, field(k), "missing (required by type " + t.type + ")");
+    return {};
+  };
+  if (t.type == "site_position") {
+    if (Status s = need(t.site, "site"); !s) return s;
+    if (!t.target) return r.err(n, field("target"), "missing (required by type site_position)");
+  } else if (t.type == "site_placement") {
+    if (Status s = need(t.site, "site"); !s) return s;
+  } else if (t.type == "upright") {
+    if (t.site.empty() && t.body.empty()) return r.err(n, field("site"), "missing (upright needs a site or a body)");
+  } else if (t.type == "capture_point") {
+    if (t.support.empty()) return r.err(n, field("support"), "missing (the support sites, e.g. the soles)");
+  }
+  if (t.type == "posture" && t.reference != "initial" && t.reference != "values")
+    return r.err(n["reference"], field("reference"), "posture takes 'initial' or a list of joint positions");
+  if (t.type == "control" && t.reference == "initial")
+    t.reference = "zero";
+  return {};
+}
+
+Status parsePhase(const Reader& r, const YAML::Node& n, PhaseSpec& p, int index) {
+  const std::string f = "phases[" + std::to_string(index) + "]";
+  p.where = r.ref(n);
+  if (Status s = r.requireMap(n, f); !s) return s;
+  if (Status s = r.checkKeys(n, f, {"name", "duration", "until", "min_duration", "targets", "weights"}); !s) return s;
+  p.name = "phase" + std::to_string(index);
+  if (n["name"]) {
+    if (Status s = r.string(n["name"], f + ".name", p.name); !s) return s;
+  }
+  auto g = [&](const std::string& k) { return "phase '" + p.name + "', field '" + k + "'"; };
+  if (n["duration"]) {
+    if (Status s = r.positive(n["duration"], g("duration"), p.duration); !s) return s;
+  }
+  if (const auto u = n["until"]) {
+    if (Status s = r.requireMap(u, g("until")); !s) return s;
+    if (Status s = r.checkKeys(u, g("until"), {"term", "below"}); !s) return s;
+    ConditionSpec c;
+    if (!u["term"] || !u["below"]) return r.err(u, g("until"), "needs 'term' and 'below' (residual norm threshold)");
+    if (Status s = r.string(u["term"], g("until.term"), c.term); !s) return s;
+    if (Status s = r.positive(u["below"], g("until.below"), c.below); !s) return s;
+    p.until = c;
+  }
+  if (n["min_duration"]) {
+    if (Status s = r.nonNegative(n["min_duration"], g("min_duration"), p.min_duration); !s) return s;
+  }
+  if (const auto t = n["targets"]) {
+    if (Status s = r.requireMap(t, g("targets")); !s) return s;
+    for (const auto& kv : t) {
+      std::array<double, 3> pt{};
+      if (Status s = r.point(kv.second, g("targets.") + kv.first.Scalar(), pt); !s) return s;
+      p.targets[kv.first.Scalar()] = pt;
+    }
+  }
+  if (const auto w = n["weights"]) {
+    if (Status s = r.requireMap(w, g("weights")); !s) return s;
+    for (const auto& kv : w) {
+      double v = 0;
+      if (Status s = r.nonNegative(kv.second, g("weights.") + kv.first.Scalar(), v); !s) return s;
+      p.weights[kv.first.Scalar()] = v;
+    }
+  }
+  return {};
+}
+
+Expected<TaskSpec> parseRoot(const Reader& r, const YAML::Node& root) {
+  TaskSpec t;
+  t.file = r.file();
+  if (!root.IsMap()) return r.err(root, "", "a task file is a mapping (task, model, horizon, terms, phases)");
+  if (Status s = r.checkKeys(root, "",
+                             {"task", "description", "model", "controls", "horizon", "terminal_scale", "terms", "phases"});
+      !s)
+    return s.error();
+  if (!root["task"]) return r.err(root, "task", "missing (the task's name)");
+  if (Status s = r.string(root["task"], "task", t.name); !s) return s.error();
+  if (root["description"]) {
+    if (Status s = r.string(root["description"], "description", t.description); !s) return s.error();
+  }
+  if (root["model"]) {
+    if (Status s = parseModel(r, root["model"], t.model); !s) return s.error();
+  }
+  if (root["controls"]) {
+    if (Status s = parseControls(r, root["controls"], t.controls); !s) return s.error();
+  }
+  if (const auto h = root["horizon"]) {
+    if (Status s = r.requireMap(h, "horizon"); !s) return s.error();
+    if (Status s = r.checkKeys(h, "horizon", {"knots", "dt"}); !s) return s.error();
+    if (h["knots"]) {
+      if (Status s = r.integer(h["knots"], "horizon.knots", t.knots); !s) return s.error();
+      if (t.knots < 2 || t.knots > 63) return r.err(h["knots"], "horizon.knots", "must be in [2, 63] (policy size)");
+    }
+    if (h["dt"]) {
+      if (Status s = r.positive(h["dt"], "horizon.dt", t.dt); !s) return s.error();
+    }
+  }
+  if (root["terminal_scale"]) {
+    if (Status s = r.nonNegative(root["terminal_scale"], "terminal_scale", t.terminal_scale); !s) return s.error();
+  }
+  const auto terms = root["terms"];
+  if (!terms) return r.err(root, "terms", "missing (the cost terms)");
+  if (!terms.IsSequence() || terms.size() == 0) return r.err(terms, "terms", "expected a non-empty list of terms");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < terms.size(); ++i) {
+    TermSpec ts;
+    if (Status s = parseTerm(r, terms[i], ts, static_cast<int>(i)); !s) return s.error();
+    if (!names.insert(ts.name).second) return r.err(terms[i]["name"], "terms[" + std::to_string(i) + "].name", "duplicate term name '" + ts.name + "'");
+    t.terms.push_back(std::move(ts));
+  }
+  if (const auto phases = root["phases"]) {
+    if (!phases.IsSequence()) return r.err(phases, "phases", "expected a list of phases");
+    for (std::size_t i = 0; i < phases.size(); ++i) {
+      PhaseSpec ps;
+      if (Status s = parsePhase(r, phases[i], ps, static_cast<int>(i)); !s) return s.error();
+      for (const auto& [name, w] : ps.weights)
+        if (!names.count(name))
+          return r.err(phases[i]["weights"], "phase '" + ps.name + "', field 'weights." + name + "'", "no term named '" + name + "'");
+      if (ps.until) {
+        if (!names.count(ps.until->term))
+          return r.err(phases[i]["until"], "phase '" + ps.name + "', field 'until.term'", "no term named '" + ps.until->term + "'");
+      }
+      t.phases.push_back(std::move(ps));
+    }
+  }
+  return t;
+}
+
+}  // namespace
+
+Expected<TaskSpec> parseTaskText(const std::string& yaml, const std::string& source) {
+  const Reader r(source);
+  try {
+    const YAML::Node root = YAML::Load(yaml);
+    return parseRoot(r, root);
+  } catch (const YAML::Exception& e) {
+    SourceRef where{source, e.mark.line >= 0 ? e.mark.line + 1 : 0};
+    return where.error("", "YAML syntax: " + e.msg);
+  }
+}
+
+Expected<TaskSpec> parseTaskFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return makeError(path + ": cannot open the task file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parseTaskText(ss.str(), path);
+}
+
+}  // namespace hrp2::task

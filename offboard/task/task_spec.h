@@ -1,0 +1,103 @@
+// offboard/task/task_spec.h — a task file, parsed but not yet bound to a model.
+//
+// Owns the in-memory form of a task YAML file (see tasks/README.md for the
+// format): which model variant to plan on, which joints are controls, the
+// horizon, the cost terms with their weights, norms, sites and targets, and
+// the phases (a sequence of cost functions that differ in targets and
+// weights, switched after a duration or when a condition holds). Every
+// entry keeps the file and line it came from, so errors found later, when
+// the spec is bound to a model (task_builder.h), still name file, line and
+// field. Parsing checks syntax, types and unknown fields; nothing here
+// needs MuJoCo.
+#pragma once
+
+#include <array>
+#include <limits>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rt/error.h"
+
+namespace hrp2::task {
+
+struct SourceRef {
+  std::string file;
+  int line = 0;  // 1-based; 0 when unknown
+  // "file:line: field 'f': what"
+  Error error(const std::string& field, const std::string& what) const;
+};
+
+struct ModelSpec {
+  std::string scene = "flat";        // flat | table
+  std::string actuation = "torque";  // torque | position
+  std::string integrator = "euler";  // euler | implicit (planning copy)
+  int solver_iterations = 10;
+  double contact_timeconst = 0.04;   // s
+  SourceRef where;
+};
+
+struct ControlsSpec {
+  bool all = true;                   // every actuator, minus `exclude`
+  std::vector<std::string> include;  // joint names, when not all
+  std::vector<std::string> exclude;
+  SourceRef where;
+};
+
+struct NormSpec {
+  std::string type = "quadratic";  // quadratic | smooth_l2
+  double p = 0.01;
+};
+
+struct TermSpec {
+  std::string name, type;
+  double weight = 0;
+  NormSpec norm;
+  std::string site, body;
+  std::vector<std::string> support;  // capture_point: support sites
+  std::vector<std::string> joints;   // empty: every hinge
+  std::optional<std::array<double, 3>> target;
+  std::string target_name;           // default: the term name
+  double orientation_scale = 1.0;    // site_placement
+  double com_height = 0;             // capture_point: ω = sqrt(g / com_height) (0: measured at start)
+  std::string reference = "initial"; // posture: initial | values; control: zero | holding | values
+  std::vector<double> reference_values;
+  SourceRef where;
+  std::map<std::string, int> field_line;  // for errors on individual fields
+  SourceRef at(const std::string& field) const;
+};
+
+struct ConditionSpec {
+  std::string term;  // "the residual of `term` has norm below `below`"
+  double below = 0;
+};
+
+struct PhaseSpec {
+  std::string name;
+  double duration = std::numeric_limits<double>::infinity();  // s, then the next phase
+  std::optional<ConditionSpec> until;                        // or when this holds
+  double min_duration = 0;                                   // a condition is checked after this
+  std::map<std::string, std::array<double, 3>> targets;      // by target name
+  std::map<std::string, double> weights;                     // by term name
+  SourceRef where;
+};
+
+struct TaskSpec {
+  std::string name;
+  std::string file;
+  std::string description;
+  ModelSpec model;
+  ControlsSpec controls;
+  int knots = 25;
+  double dt = 0.02;
+  double terminal_scale = 1.0;
+  std::vector<TermSpec> terms;
+  std::vector<PhaseSpec> phases;  // empty: one phase with the terms' own weights and targets
+};
+
+Expected<TaskSpec> parseTaskFile(const std::string& path);
+// `source` names the text in messages (a file name).
+Expected<TaskSpec> parseTaskText(const std::string& yaml, const std::string& source);
+
+}  // namespace hrp2::task

@@ -1,0 +1,201 @@
+// tests/solver/task_test.cpp — task files: bad input gets one clear line
+// naming file, line and field; phases switch by time and by condition;
+// targets move at run time; a task built on the toy biped is solvable.
+// Cost: < 1 s.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "offboard/solver/holding_controls.h"
+#include "offboard/solver/ilqr.h"
+#include "offboard/task/task_builder.h"
+#include "test_models.h"
+
+namespace hrp2::task {
+namespace {
+
+constexpr const char* kToyTask = R"(task: toy_reach
+description: reach with the toy biped's hand, balancing
+model: {actuation: torque}
+controls: {exclude: [waist]}
+horizon: {knots: 10, dt: 0.02}
+terminal_scale: 2
+terms:
+  - name: hand
+    type: site_position
+    site: hand
+    target: [0.3, -0.2, 1.2]
+    weight: 100
+    norm: {type: smooth_l2, p: 0.05}
+  - {name: right_foot, type: site_placement, site: rsole, orientation_scale: 0.3, weight: 300}
+  - {name: balance, type: capture_point, support: [rsole, lsole], weight: 30}
+  - {name: torso, type: upright, body: torso, weight: 10}
+  - {name: velocity, type: joint_velocity, weight: 0.1}
+  - {name: torque, type: control, reference: holding, weight: 0.0001}
+phases:
+  - {name: first, duration: 0.1, targets: {hand: [0.3, -0.2, 1.0]}}
+  - {name: second, until: {term: hand, below: 0.05}, weights: {torso: 0}}
+  - {name: last, targets: {hand: [0.1, -0.2, 1.3]}}
+)";
+
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) s.replace(at, from.size(), to);
+  return s;
+}
+
+// The message for a bad file: one line, the file, the line, the field.
+void expectError(const std::string& yaml, const std::string& line, const std::string& field_or_reason) {
+  auto t = parseTaskText(yaml, "tasks/toy.yaml");
+  ASSERT_FALSE(t) << "accepted: " << field_or_reason;
+  const std::string& msg = t.error().message;
+  EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  EXPECT_NE(msg.find(line.empty() ? "tasks/toy.yaml:" : "tasks/toy.yaml:" + line + ":"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(field_or_reason), std::string::npos) << msg;
+}
+
+TEST(TaskFile, ParsesTheToyTask) {
+  auto t = parseTaskText(kToyTask, "toy.yaml");
+  ASSERT_TRUE(t) << t.error().message;
+  EXPECT_EQ(t->name, "toy_reach");
+  EXPECT_EQ(t->knots, 10);
+  ASSERT_EQ(t->terms.size(), 6u);
+  EXPECT_EQ(t->terms[0].norm.type, "smooth_l2");
+  ASSERT_EQ(t->phases.size(), 3u);
+  EXPECT_DOUBLE_EQ(t->phases[0].duration, 0.1);
+  ASSERT_TRUE(t->phases[1].until);
+  EXPECT_EQ(t->phases[1].until->term, "hand");
+}
+
+TEST(TaskFile, BadInputNamesFileLineAndField) {
+  expectError(replaced(kToyTask, "weight: 100", "weight: heavy"), "12",
+              "term 'hand', field 'weight': expected a number, got 'heavy'");
+  expectError(replaced(kToyTask, "weight: 100", "weight: -1"), "12", "must not be negative");
+  expectError(replaced(kToyTask, "weight: 100", "wieght: 100"), "12", "field 'terms[0].wieght': unknown field");
+  expectError(replaced(kToyTask, "    weight: 100\n", ""), "8", "term 'hand', field 'weight': missing");
+  expectError(replaced(kToyTask, "target: [0.3, -0.2, 1.2]", "target: [0.3, -0.2]"), "11", "3 numbers");
+  expectError(replaced(kToyTask, "type: site_position", "type: site_pos"), "9", "not one of");
+  expectError(replaced(kToyTask, "knots: 10", "knots: 1000"), "5", "horizon.knots");
+  expectError(replaced(kToyTask, "actuation: torque", "actuation: hydraulic"), "3", "model.actuation");
+  expectError(replaced(kToyTask, "weights: {torso: 0}", "weights: {tors: 0}"), "21", "no term named 'tors'");
+  expectError(replaced(kToyTask, "until: {term: hand, below: 0.05}", "until: {term: hand}"), "21", "needs 'term' and 'below'");
+  expectError(replaced(kToyTask, "- {name: velocity", "- {name: velocity, name2: x"), "17", "unknown field");
+  expectError(replaced(kToyTask, "terms:\n", "terms:\n  - [\n"), "", "YAML syntax");
+  expectError("task: x\n", "1", "terms");
+}
+
+TEST(TaskFile, UnknownFileIsAClearError) {
+  auto t = parseTaskFile("/nonexistent/task.yaml");
+  ASSERT_FALSE(t);
+  EXPECT_NE(t.error().message.find("/nonexistent/task.yaml"), std::string::npos);
+}
+
+struct Toy {
+  mj::ModelPtr model;
+  mj::DataPtr data;
+};
+
+Toy loadToy() {
+  Toy t;
+  auto m = mj::loadModelFromString(solver::testing::kToyBipedXml);
+  EXPECT_TRUE(m);
+  t.model = std::move(m.value());
+  auto d = mj::makeData(t.model.get());
+  EXPECT_TRUE(d);
+  t.data = std::move(d.value());
+  mj_forward(t.model.get(), t.data.get());
+  return t;
+}
+
+TEST(TaskBuild, NamesTheModelObjectsItCannotFind) {
+  Toy toy = loadToy();
+  auto spec = parseTaskText(replaced(kToyTask, "site: rsole", "site: right_sole"), "tasks/toy.yaml");
+  ASSERT_TRUE(spec);
+  auto controls = buildControls(*spec, toy.model.get());
+  ASSERT_TRUE(controls);
+  auto task = buildTask(*spec, toy.model.get(), controls->nu());
+  ASSERT_FALSE(task);
+  EXPECT_NE(task.error().message.find("tasks/toy.yaml:14:"), std::string::npos) << task.error().message;
+  EXPECT_NE(task.error().message.find("no site named 'right_sole'"), std::string::npos) << task.error().message;
+
+  auto bad_controls = parseTaskText(replaced(kToyTask, "exclude: [waist]", "exclude: [neck]"), "tasks/toy.yaml");
+  ASSERT_TRUE(bad_controls);
+  auto c = buildControls(*bad_controls, toy.model.get());
+  ASSERT_FALSE(c);
+  EXPECT_NE(c.error().message.find("tasks/toy.yaml:4:"), std::string::npos) << c.error().message;
+  EXPECT_NE(c.error().message.find("'neck'"), std::string::npos);
+}
+
+TEST(TaskBuild, PhasesSwitchByTimeAndConditionAndTargetsMove) {
+  Toy toy = loadToy();
+  const mjModel* m = toy.model.get();
+  mjData* d = toy.data.get();
+  auto spec = parseTaskText(kToyTask, "toy.yaml");
+  ASSERT_TRUE(spec);
+  auto controls = buildControls(*spec, m);
+  ASSERT_TRUE(controls) << controls.error().message;
+  EXPECT_EQ(controls->nu(), m->nu - 1);  // waist excluded
+  auto built = buildTask(*spec, m, controls->nu());
+  ASSERT_TRUE(built) << built.error().message;
+  Task& task = **built;
+  std::vector<double> u(static_cast<std::size_t>(controls->nu()), 1.5);
+  task.start(m, d, 10.0, u.data());
+
+  const int hand = task.costFunction().indexOf("hand");
+  const int torso = task.costFunction().indexOf("torso");
+  const int torque = task.costFunction().indexOf("torque");
+  EXPECT_EQ(task.phaseDef(0).params[static_cast<std::size_t>(hand)].target[2], 1.0);
+  EXPECT_EQ(task.phaseDef(1).params[static_cast<std::size_t>(torso)].weight, 0.0);
+  EXPECT_EQ(task.phaseDef(0).params[static_cast<std::size_t>(torso)].weight, 10.0);
+  EXPECT_EQ(task.phaseDef(0).params[static_cast<std::size_t>(torque)].ref, u);  // "holding"
+  // Inside the horizon the duration-limited first phase hands over to the
+  // second at t0 + 0.1; the condition-limited second one lasts.
+  EXPECT_EQ(task.phaseAt(10.05), 0);
+  EXPECT_EQ(task.phaseAt(10.1), 1);
+  EXPECT_EQ(task.phaseAt(99.0), 1);
+  EXPECT_FALSE(task.update(m, d, 10.05));
+  EXPECT_TRUE(task.update(m, d, 10.12));
+  EXPECT_EQ(task.phase(), 1);
+  EXPECT_DOUBLE_EQ(task.phaseStart(), 10.1);
+  // The condition: the hand within 5 cm of its target at the measured state.
+  const int site = mj_name2id(m, mjOBJ_SITE, "hand");
+  EXPECT_FALSE(task.update(m, d, 10.2));
+  const std::array<double, 3> here = {d->site_xpos[3 * site], d->site_xpos[3 * site + 1], d->site_xpos[3 * site + 2] + 0.02};
+  ASSERT_TRUE(task.setTarget("hand", here));
+  EXPECT_TRUE(task.update(m, d, 10.3));
+  EXPECT_EQ(task.phase(), 2);
+  EXPECT_EQ(task.phaseDef(2).params[static_cast<std::size_t>(hand)].target, here);  // operator's target wins
+  EXPECT_FALSE(task.setTarget("elbow", here));
+}
+
+TEST(TaskBuild, TheToyTaskIsSolvable) {
+  Toy toy = loadToy();
+  const mjModel* m = toy.model.get();
+  mjData* d = toy.data.get();
+  auto spec = parseTaskText(kToyTask, "toy.yaml");
+  ASSERT_TRUE(spec);
+  auto controls = buildControls(*spec, m);
+  ASSERT_TRUE(controls);
+  auto task = buildTask(*spec, m, controls->nu());
+  ASSERT_TRUE(task);
+  std::vector<double> u(static_cast<std::size_t>(controls->nu()));
+  ASSERT_TRUE(solver::holdingControls(m, d, *controls, u.data()));
+  mj_forward(m, d);
+  (*task)->start(m, d, 0.0, u.data());
+  solver::IlqrSettings s;
+  s.knots = spec->knots;
+  s.threads = 2;
+  auto ilqr = solver::Ilqr::create(m, *controls, **task, s);
+  ASSERT_TRUE(ilqr) << ilqr.error().message;
+  std::vector<double> x0(static_cast<std::size_t>(m->nq + m->nv));
+  solver::getState(m, d, x0.data());
+  ASSERT_TRUE((*ilqr)->reset(x0.data(), 0.0, u.data()));
+  const double c0 = (*ilqr)->nominal().total;
+  for (int i = 0; i < 5; ++i) ASSERT_TRUE((*ilqr)->iterate());
+  EXPECT_LT((*ilqr)->nominal().total, c0);
+}
+
+}  // namespace
+}  // namespace hrp2::task
