@@ -45,4 +45,5 @@ add_subdirectory(drivers)
 if(HRP2_OFFBOARD)
   add_subdirectory(offboard)
 endif()
+add_subdirectory(rt/app)   # the binaries, once every backend target exists
 add_subdirectory(tests)

@@ -4,7 +4,9 @@ add_library(hrp2_policy
   validate.cpp
   resample.cpp
   evaluate.cpp
-  link.cpp)
+  link.cpp
+  policy_file.cpp
+  wave_policy.cpp)
 target_include_directories(hrp2_policy PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hrp2_policy PUBLIC hrp2_hal hrp2_rtcore)
 hrp2_target_defaults(hrp2_policy)

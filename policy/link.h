@@ -10,6 +10,7 @@
 // here, a file replay for demos). None of these are called on the RT thread.
 #pragma once
 
+#include <climits>
 #include <condition_variable>
 #include <cstdint>
 #include <mutex>
@@ -35,6 +36,10 @@ class PolicySource {
   // Blocks up to timeout_ns for the next policy; fills `out` on kPolicy.
   virtual SourceEvent next(Policy& out, std::int64_t timeout_ns) = 0;
   virtual std::string_view describe() const = 0;
+  // Lockstep runs: the clock time at which this source will produce its
+  // next policy, so simulated time can be held there until that policy is
+  // in the runtime (INT64_MAX: not known, nothing is held).
+  virtual std::int64_t nextGenNs() const noexcept { return INT64_MAX; }
 };
 
 class StateSink {

@@ -19,3 +19,14 @@ if(HRP2_SANITIZE)
 else()
   set(HRP2_ALLOC_INTERPOSER $<TARGET_OBJECTS:hrp2_alloc_interposer> CACHE INTERNAL "")
 endif()
+
+# The runtime: the RT loop composed with the HAL, policies and telemetry.
+add_library(hrp2_runtime
+  watchdog.cpp
+  policy_receiver.cpp
+  state_publisher.cpp
+  runtime.cpp
+  policy_sources.cpp)
+target_include_directories(hrp2_runtime PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hrp2_runtime PUBLIC hrp2_rtcore hrp2_hal hrp2_policy)
+hrp2_target_defaults(hrp2_runtime)

@@ -61,4 +61,21 @@ void SimClock::sleepUntil(std::int64_t t_ns) noexcept {
   if (t_ns > now_.load(std::memory_order_relaxed)) now_.store(t_ns, std::memory_order_release);
 }
 
+bool waitUntil(const Clock& clock, std::int64_t t_ns, std::int64_t real_timeout_ns) noexcept {
+  const std::int64_t deadline = monotonicNowNs() + real_timeout_ns;
+  if (!clock.simulated()) {
+    const std::int64_t until = t_ns < deadline ? t_ns : deadline;
+    const timespec ts = toTimespec(until);
+    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
+    }
+    return clock.nowNs() >= t_ns;
+  }
+  while (clock.nowNs() < t_ns) {
+    if (monotonicNowNs() >= deadline) return false;
+    const timespec pause{0, 50'000};
+    nanosleep(&pause, nullptr);
+  }
+  return true;
+}
+
 }  // namespace hrp2::rt

@@ -78,4 +78,9 @@ class SimClock final : public Clock {
   std::atomic<std::int64_t> gate_wait_ns_{0};
 };
 
+// For non-RT threads: waits until clock.nowNs() >= t_ns or until
+// `real_timeout_ns` of real time passed; true when t_ns was reached. Never
+// advances a SimClock (only the RT loop does that): it polls it.
+bool waitUntil(const Clock& clock, std::int64_t t_ns, std::int64_t real_timeout_ns) noexcept;
+
 }  // namespace hrp2::rt

@@ -1,0 +1,159 @@
+// rt/app/hrp2_rt_main.cpp — hrp2-rt, the onboard binary.
+//
+// Parses flags, builds the clock, the HAL backend, the policy source and the
+// state sink they name, runs the Runtime, prints a status line once a second
+// from this (non-RT) thread, and on SIGINT/SIGTERM or --duration stops and
+// prints a summary. SIGUSR1 re-arms the watchdog. Exit codes: 0 done,
+// 2 bad flags, 3 a backend or source failed to start, 4 ended in HAL fault.
+#include <CLI/CLI.hpp>
+
+#include <csignal>
+#include <cstdio>
+#include <ctime>
+#include <memory>
+#include <string>
+
+#include "hal/registry.h"
+#include "rt/app/link_factory.h"
+#include "rt/app/status_line.h"
+#include "rt/policy_sources.h"
+#include "rt/runtime.h"
+
+namespace {
+
+int fail(int code, const std::string& line) {
+  std::fprintf(stderr, "hrp2-rt: %s\n", line.c_str());
+  return code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace hrp2;
+  CLI::App app{"hrp2-rt: the HRP-2 robot-side runtime (RT joint loop executing MPC policies)"};
+  std::string hal_spec = "model", policy_spec = "none", state_spec = "none", mode_text = "feedback";
+  std::string clock_text = "wall", log_path;
+  double rate = 200.0, duration = 0.0, status_every = 1.0, hold_ms = 400.0, damp_ms = 2000.0, max_age_ms = 1000.0;
+  int priority = 80, cpu = -1, state_every = 1;
+  bool no_mlock = false, no_rt = false, auto_rearm = false, quiet = false;
+
+  hal::Registry registry;
+  rt::registerBuiltinBackends(registry);
+
+  app.add_option("--hal", hal_spec, "HAL backend NAME[:ARGS]; this build has:\n" + registry.help())->capture_default_str();
+  app.add_option("--rate", rate, "RT loop rate in Hz")->check(CLI::Range(1.0, 1000.0))->capture_default_str();
+  app.add_option("--policy", policy_spec, "policy source: none | wave[:amp=,freq=,rate=] | file:PATH[,loop][,lag_ms=] " +
+                                              rt::linkSourceHelp())->capture_default_str();
+  app.add_option("--state", state_spec, "robot-state sink: none " + rt::linkSinkHelp())->capture_default_str();
+  app.add_option("--state-every", state_every, "publish one state per N ticks")->check(CLI::Range(1, 1000));
+  app.add_option("--mode", mode_text, "tracking mode: feedback | feedforward | reference")->capture_default_str();
+  app.add_option("--clock", clock_text, "wall (real time) | lockstep (simulated time, as fast as possible)")
+      ->check(CLI::IsMember({"wall", "lockstep"}))->capture_default_str();
+  app.add_option("--duration", duration, "seconds to run (clock time); 0 = until SIGINT/SIGTERM")->check(CLI::NonNegativeNumber);
+  app.add_option("--hold-after-ms", hold_ms, "watchdog T1: policy age that freezes the targets")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--damp-after-ms", damp_ms, "watchdog T2: policy age that switches to damping")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_flag("--auto-rearm", auto_rearm, "re-arm after a trip when a newer fresh policy arrives (default: SIGUSR1 only)");
+  app.add_option("--max-policy-age-ms", max_age_ms, "refuse policies computed from older measurements")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--priority", priority, "SCHED_FIFO priority of the RT thread")->check(CLI::Range(1, 89))->capture_default_str();
+  app.add_option("--cpu", cpu, "pin the RT thread to this CPU (-1: no pinning)");
+  app.add_flag("--no-mlock", no_mlock, "do not lock memory");
+  app.add_flag("--no-rt", no_rt, "do not ask for SCHED_FIFO");
+  app.add_option("--log", log_path, "CSV log of every tick");
+  app.add_option("--status-every", status_every, "status line period in s (0: none)")->check(CLI::NonNegativeNumber);
+  app.add_flag("-q,--quiet", quiet, "no status lines, summary only");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return fail(2, e.what());
+  }
+  if (hold_ms >= damp_ms) return fail(2, "--hold-after-ms must be below --damp-after-ms");
+  policy::TrackingMode mode{};
+  if (!policy::parseTrackingMode(mode_text, &mode)) return fail(2, "--mode must be feedback, feedforward or reference, not '" + mode_text + "'");
+
+  // Signals go to this thread only: block them before any thread starts.
+  sigset_t sigs;
+  sigemptyset(&sigs);
+  sigaddset(&sigs, SIGINT);
+  sigaddset(&sigs, SIGTERM);
+  sigaddset(&sigs, SIGUSR1);
+  pthread_sigmask(SIG_BLOCK, &sigs, nullptr);
+
+  std::unique_ptr<rt::Clock> clock;
+  if (clock_text == "lockstep") clock = std::make_unique<rt::SimClock>(0);
+  else clock = std::make_unique<rt::WallClock>();
+
+  rt::RuntimeConfig cfg;
+  cfg.loop.period_ns = static_cast<std::int64_t>(1e9 / rate + 0.5);
+  cfg.loop.priority = priority;
+  cfg.loop.cpu = cpu;
+  cfg.loop.lock_memory = !no_mlock;
+  cfg.loop.realtime = !no_rt && clock_text == "wall";
+  if (clock_text == "lockstep" && duration > 0) cfg.loop.max_ticks = static_cast<std::uint64_t>(duration * rate + 0.5);
+  cfg.mode = mode;
+  cfg.watchdog.hold_after_ns = static_cast<std::int64_t>(hold_ms * 1e6);
+  cfg.watchdog.damp_after_ns = static_cast<std::int64_t>(damp_ms * 1e6);
+  cfg.watchdog.auto_rearm = auto_rearm;
+  cfg.receiver.limits.max_age_ns = static_cast<std::int64_t>(max_age_ms * 1e6);
+  cfg.publisher.state_every = state_every;
+  cfg.publisher.log_path = log_path;
+
+  hal::BackendContext ctx{clock.get(), cfg.loop.period_ns};
+  auto backend = registry.create(hal_spec, ctx);
+  if (!backend) return fail(3, "HAL: " + backend.error().message);
+
+  std::unique_ptr<policy::PolicySource> source;
+  if (rt::isLinkSpec(policy_spec)) {
+    auto s = rt::makeLinkPolicySource(policy_spec, *clock);
+    if (!s) return fail(3, "policy source: " + s.error().message);
+    source = std::move(s.value());
+  } else {
+    auto s = rt::makeBuiltinPolicySource(policy_spec, *clock);
+    if (!s) return fail(2, "policy source: " + s.error().message);
+    source = std::move(s.value());
+  }
+  std::unique_ptr<policy::StateSink> sink;
+  if (state_spec != "none") {
+    auto s = rt::makeLinkStateSink(state_spec);
+    if (!s) return fail(3, "state sink: " + s.error().message);
+    sink = std::move(s.value());
+  }
+
+  rt::Runtime runtime(*clock, *backend.value(), source.get(), sink.get(), cfg);
+  if (Status st = runtime.start(); !st) return fail(3, st.error().message);
+  for (const auto& w : runtime.loop().setupReport().warnings) std::fprintf(stderr, "hrp2-rt: warning: %s\n", w.c_str());
+  if (!quiet) {
+    std::fprintf(stderr, "hrp2-rt: running %s at %.0f Hz, HAL %s, policy %s, mode %s, clock %s%s\n",
+                 duration > 0 ? (std::to_string(duration) + " s").c_str() : "until SIGINT", rate, hal_spec.c_str(),
+                 policy_spec.c_str(), mode_text.c_str(), clock_text.c_str(), log_path.empty() ? "" : (", log " + log_path).c_str());
+  }
+
+  const std::int64_t t_begin = clock->nowNs();
+  const std::int64_t real_begin = rt::monotonicNowNs();
+  const std::int64_t end_ns = duration > 0 ? t_begin + static_cast<std::int64_t>(duration * 1e9) : INT64_MAX;
+  std::int64_t next_status = real_begin + static_cast<std::int64_t>(status_every * 1e9);
+  bool stop = false;
+  while (!stop) {
+    timespec wait{0, 50'000'000};
+    siginfo_t si{};
+    const int sig = sigtimedwait(&sigs, &si, &wait);
+    if (sig == SIGINT || sig == SIGTERM) stop = true;
+    if (sig == SIGUSR1) {
+      runtime.requestRearm();
+      if (!quiet) std::fprintf(stderr, "hrp2-rt: re-arm requested\n");
+    }
+    if (!runtime.running() || clock->nowNs() >= end_ns) stop = true;
+    const std::int64_t real_now = rt::monotonicNowNs();
+    if (!quiet && status_every > 0 && real_now >= next_status) {
+      std::fprintf(stderr, "%s\n", rt::statusLine(runtime.status(), runtime.rejects()).c_str());
+      next_status += static_cast<std::int64_t>(status_every * 1e9);
+    }
+  }
+  runtime.stop();
+  const rt::RuntimeStatus s = runtime.status();
+  const double seconds = static_cast<double>(clock->nowNs() - t_begin) * 1e-9;
+  std::printf("%s", rt::exitSummary(s, runtime.rejects(), rate, seconds).c_str());
+  std::fflush(stdout);
+  return s.mode == policy::RuntimeMode::kFault ? 4 : 0;
+}

@@ -1,0 +1,20 @@
+// rt/app/status_line.h — the text hrp2-rt prints about its runtime.
+//
+// Owns formatting of the once-a-second status line and the exit summary
+// from a RuntimeStatus. Called from hrp2-rt's main thread, never the RT one.
+#pragma once
+
+#include <string>
+
+#include "policy/validate.h"
+#include "rt/runtime.h"
+
+namespace hrp2::rt {
+
+std::string statusLine(const RuntimeStatus& s, const policy::RejectCounters* rejects);
+std::string rejectsText(const policy::RejectCounters* rejects);  // "none" or "stale=2 non-finite=1"
+// Multi-line summary; ends with a machine-readable "RTSUMMARY key=value ..." line.
+std::string exitSummary(const RuntimeStatus& s, const policy::RejectCounters* rejects, double rate_hz,
+                        double seconds);
+
+}  // namespace hrp2::rt

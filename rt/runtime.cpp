@@ -1,0 +1,202 @@
+// rt/runtime.cpp — the tick and the threads around it.
+#include "rt/runtime.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "rt/alloc_guard.h"
+
+namespace hrp2::rt {
+
+using policy::RuntimeMode;
+
+Runtime::Runtime(Clock& clock, hal::Backend& hal, policy::PolicySource* source, policy::StateSink* sink,
+                 RuntimeConfig cfg)
+    : clock_(clock),
+      hal_(hal),
+      source_(source),
+      cfg_(std::move(cfg)),
+      plans_(std::make_unique<PlanBuffer>()),
+      ring_(std::make_unique<TelemetryRing>()),
+      watchdog_(cfg_.watchdog),
+      loop_(clock, cfg_.loop),
+      mode_(cfg_.mode) {
+  cfg_.receiver.period_ns = cfg_.loop.period_ns;
+  if (source_ != nullptr) {
+    receiver_ = std::make_unique<PolicyReceiver>(clock_, *source_, *plans_, cfg_.receiver, &rt_done_ns_);
+    if (auto* sim = dynamic_cast<SimClock*>(&clock_)) sim->addGate(receiver_.get());
+  }
+  publisher_ = std::make_unique<StatePublisher>(*ring_, sink, cfg_.publisher, [this](policy::RobotStateMsg& m) {
+    m.policies_rejected = receiver_ ? receiver_->rejects().total() : 0;
+  });
+}
+
+Runtime::~Runtime() { stop(); }
+
+Status Runtime::start() {
+  if (hal_.state() == hal::Lifecycle::kUnconfigured) {
+    if (Status s = hal_.configure(); !s) return s;
+  }
+  if (hal_.state() == hal::Lifecycle::kInactive) {
+    if (Status s = hal_.activate(); !s) return s;
+  }
+  if (hal_.state() != hal::Lifecycle::kActive) {
+    return makeError(std::string(hal_.name()) + ": not active (" + std::string(hal::toString(hal_.state())) + ")");
+  }
+  if (Status s = publisher_->start(); !s) return s;
+  if (receiver_) receiver_->start();
+  stopped_ = false;
+  first_tick_ = true;
+  rt_done_ns_.store(clock_.nowNs(), std::memory_order_release);  // no tick is due at the start instant
+  if (Status s = loop_.start([this](const TickInfo& info) { return tick(info); }); !s) {
+    stop();
+    return s;
+  }
+  return Status::Ok();
+}
+
+void Runtime::requestStop() noexcept {
+  loop_.requestStop();
+  clock_.cancel();
+}
+
+void Runtime::stop() {
+  if (stopped_) return;
+  requestStop();
+  loop_.join();
+  if (receiver_) receiver_->stop();
+  publisher_->stop();
+  if (hal_.state() == hal::Lifecycle::kActive) (void)hal_.deactivate();
+  stopped_ = true;
+}
+
+void Runtime::estimate(const hal::SensorFrame& f, const policy::TickPlan* plan, int plan_tick) noexcept {
+  for (int j = 0; j < hal::kNumJoints; ++j) {
+    x_.q[static_cast<std::size_t>(hal::kJointQ0 + j)] = f.joints.q[static_cast<std::size_t>(j)];
+    x_.v[static_cast<std::size_t>(hal::kJointV0 + j)] = f.joints.qd[static_cast<std::size_t>(j)];
+  }
+  // Base: measured where the backend has it, else the plan's (on-plan), else the last known.
+  const double* q_ref = plan != nullptr ? plan->qAt(plan_tick) : nullptr;
+  const double* v_ref = plan != nullptr ? plan->vAt(plan_tick) : nullptr;
+  x_.has_orientation = f.base.has_orientation;
+  x_.has_pose = f.base.has_pose;
+  for (int i = 0; i < 3; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    x_.q[k] = f.base.has_pose ? f.base.pos[k] : (q_ref ? q_ref[i] : last_base_q_[k]);
+    x_.v[k] = f.base.has_pose ? f.base.linvel[k] : (v_ref ? v_ref[i] : 0.0);
+    x_.v[3 + k] = f.base.has_orientation ? f.base.gyro[k] : (v_ref ? v_ref[3 + i] : 0.0);
+  }
+  for (int i = 0; i < 4; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    x_.q[3 + k] = f.base.has_orientation ? f.base.quat[k] : (q_ref ? q_ref[3 + i] : last_base_q_[3 + k]);
+  }
+  std::copy(x_.q.begin(), x_.q.begin() + 7, last_base_q_.begin());
+}
+
+bool Runtime::tick(const TickInfo& info) noexcept {
+  const std::int64_t t_start = monotonicNowNs();
+  const hal::IoStatus rs = hal_.read(frame_);
+  const bool hal_fault = rs == hal::IoStatus::kFault || hal_.state() == hal::Lifecycle::kError;
+  if (rs != hal::IoStatus::kOk) hal_errors_.fetch_add(1, std::memory_order_relaxed);
+  const std::int64_t now = clock_.nowNs();
+
+  if (plans_->update()) {
+    have_plan_ = true;
+    switches_.fetch_add(1, std::memory_order_relaxed);
+  }
+  const policy::TickPlan* plan = have_plan_ ? &plans_->readSlot() : nullptr;
+  const int raw_tick = plan ? plan->tickAt(now) : -1;
+  const bool covers = plan != nullptr && raw_tick >= 0 && raw_tick < plan->n_ticks;
+  const int plan_tick = plan ? std::clamp(raw_tick, 0, plan->n_ticks - 1) : 0;
+
+  estimate(frame_, plan, plan_tick);
+  if (first_tick_) {
+    for (int j = 0; j < hal::kNumJoints; ++j) last_cmd_[static_cast<std::size_t>(j)] = frame_.joints.q[static_cast<std::size_t>(j)];
+    first_tick_ = false;
+  }
+
+  WatchdogInput wi;
+  wi.now_ns = now;
+  wi.hal_fault = hal_fault;
+  wi.have_plan = plan != nullptr;
+  wi.plan_seq = plan ? plan->seq : 0;
+  wi.plan_measured_ns = plan ? plan->t_measured_ns : 0;
+  wi.plan_covers_now = covers;
+  wi.peer_lost = receiver_ && receiver_->peerLost();
+  const RuntimeMode m = watchdog_.update(wi);
+  policy_age_.store(plan ? now - plan->t_measured_ns : -1, std::memory_order_relaxed);
+
+  policy::TrackingMode applied = mode_.load(std::memory_order_relaxed);
+  switch (m) {
+    case RuntimeMode::kTracking:
+      policy::evaluateTick(*plan, plan_tick, applied, x_, dx_.data(), eval_);
+      applied = eval_.applied;
+      cmd_.q = eval_.q_cmd;
+      cmd_.qd = eval_.qd_cmd;
+      break;
+    case RuntimeMode::kDamping:  // follow the measurement: the servo's P term vanishes
+      cmd_.q = frame_.joints.q;
+      cmd_.qd.fill(0.0);
+      break;
+    case RuntimeMode::kWaiting:  // hold the posture found at start
+    case RuntimeMode::kHold:     // freeze the targets
+    case RuntimeMode::kFault:
+    case RuntimeMode::kStopped:
+      cmd_.q = last_cmd_;
+      cmd_.qd.fill(0.0);
+      break;
+  }
+  bool finite = true;
+  for (double q : cmd_.q) finite = finite && std::isfinite(q);
+  if (!finite) nonfinite_.fetch_add(1, std::memory_order_relaxed);
+  const double dt = static_cast<double>(cfg_.loop.period_ns) * 1e-9;
+  const policy::CommandLimitStats lim = policy::limitCommand(cmd_.q, last_cmd_, dt);
+  if (lim.clamped_to_limits + lim.rate_limited > 0) clamped_ticks_.fetch_add(1, std::memory_order_relaxed);
+  (void)hal_.write(cmd_);
+  last_cmd_ = cmd_.q;
+
+  rec_.tick = info.index;
+  rec_.stamp_ns = frame_.stamp_ns != 0 ? frame_.stamp_ns : now;
+  rec_.q = x_.q;
+  rec_.v = x_.v;
+  rec_.base_measured = x_.has_pose && x_.has_orientation;
+  rec_.cmd = cmd_.q;
+  rec_.mode = m;
+  rec_.applied = applied;
+  rec_.plan_seq = plan ? plan->seq : 0;
+  rec_.plan_measured_ns = plan ? plan->t_measured_ns : 0;
+  rec_.plan_tick = plan ? raw_tick : -1;
+  rec_.clamped = lim.clamped_to_limits + lim.rate_limited;
+  rec_.compute_us = static_cast<float>(static_cast<double>(monotonicNowNs() - t_start) * 1e-3);
+  (void)ring_->tryPush(rec_);
+  rt_done_ns_.store(now, std::memory_order_release);
+  return true;
+}
+
+RuntimeStatus Runtime::status() const {
+  RuntimeStatus s;
+  s.loop = loop_.counters();
+  s.wakeup = loop_.wakeupLatency().summary();
+  s.duration = loop_.tickDuration().summary();
+  s.mode = watchdog_.mode();
+  s.last_trip = watchdog_.lastTrip();
+  s.watchdog = watchdog_.counters();
+  if (receiver_) s.receiver = receiver_->stats();
+  const alloc_guard::Counts c = alloc_guard::counts();
+  s.rt_allocations = c.allocations;
+  s.rt_frees = c.frees;
+  s.allocations_measured = alloc_guard::interposed();
+  s.telemetry_dropped = ring_->dropped();
+  s.hal_refused = hal_.refusedWrites();
+  s.hal_errors = hal_errors_.load(std::memory_order_relaxed);
+  s.clamped_ticks = clamped_ticks_.load(std::memory_order_relaxed);
+  s.nonfinite_commands = nonfinite_.load(std::memory_order_relaxed);
+  s.plan_switches = switches_.load(std::memory_order_relaxed);
+  s.hal_state = hal_.state();
+  if (s.hal_state == hal::Lifecycle::kError) s.hal_fault = hal_.fault();
+  s.tracking = mode_.load(std::memory_order_relaxed);
+  s.policy_age_ns = policy_age_.load(std::memory_order_relaxed);
+  return s;
+}
+
+}  // namespace hrp2::rt

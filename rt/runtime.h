@@ -1,0 +1,119 @@
+// rt/runtime.h — the robot-side runtime: one RT loop and its helpers.
+//
+// Owns the composition the design card draws: the RT thread (PeriodicLoop)
+// running, each tick,
+//     HAL read -> estimate -> take the newest plan (triple buffer) ->
+//     watchdog -> policy evaluation (tracking mode) -> command limits ->
+//     HAL write -> telemetry into the SPSC ring,
+// the receiver thread (PolicyReceiver: validate + resample), and the
+// publisher thread (StatePublisher: ring -> link, log). Everything the tick
+// touches is allocated in the constructor; the tick never allocates, locks,
+// prints or calls the link. Other threads talk to it only through atomics
+// (tracking mode, re-arm, stop) and read its counters for the status line.
+#pragma once
+
+#include <atomic>
+#include <climits>
+#include <cstdint>
+#include <memory>
+
+#include "hal/hal.h"
+#include "policy/evaluate.h"
+#include "policy/link.h"
+#include "rt/clock.h"
+#include "rt/periodic_loop.h"
+#include "rt/policy_receiver.h"
+#include "rt/state_publisher.h"
+#include "rt/telemetry.h"
+#include "rt/watchdog.h"
+
+namespace hrp2::rt {
+
+struct RuntimeConfig {
+  LoopOptions loop;                       // period, priority, affinity, ...
+  policy::TrackingMode mode = policy::TrackingMode::kFeedback;
+  WatchdogConfig watchdog;
+  ReceiverConfig receiver;                // period is set from loop.period_ns
+  PublisherConfig publisher;
+};
+
+struct RuntimeStatus {
+  LoopCounters loop;
+  LatencySummary wakeup, duration;
+  policy::RuntimeMode mode = policy::RuntimeMode::kWaiting;
+  TripCause last_trip = TripCause::kNone;
+  WatchdogCounters watchdog;
+  ReceiverStats receiver;
+  std::uint64_t rt_allocations = 0, rt_frees = 0;
+  bool allocations_measured = false;
+  std::uint64_t telemetry_dropped = 0;
+  std::uint64_t hal_refused = 0, hal_errors = 0;
+  std::uint64_t clamped_ticks = 0, nonfinite_commands = 0, plan_switches = 0;
+  hal::Lifecycle hal_state = hal::Lifecycle::kUnconfigured;
+  hal::Fault hal_fault;
+  policy::TrackingMode tracking = policy::TrackingMode::kFeedback;
+  std::int64_t policy_age_ns = -1;         // at the last tick; -1 without a plan
+};
+
+class Runtime {
+ public:
+  // `source` and `sink` may be null (no policies: the robot holds; no link).
+  Runtime(Clock& clock, hal::Backend& hal, policy::PolicySource* source, policy::StateSink* sink, RuntimeConfig cfg);
+  ~Runtime();
+  Runtime(const Runtime&) = delete;
+  Runtime& operator=(const Runtime&) = delete;
+
+  // Configures and activates the HAL, starts the threads. On failure nothing runs.
+  Status start();
+  void requestStop() noexcept;
+  // Stops the loop, then the receiver and publisher (which drains), then
+  // deactivates the HAL. Safe to call twice.
+  void stop();
+  bool running() const noexcept { return loop_.running(); }
+
+  void requestRearm() noexcept { watchdog_.requestRearm(); }
+  void setTrackingMode(policy::TrackingMode m) noexcept { mode_.store(m, std::memory_order_relaxed); }
+
+  RuntimeStatus status() const;
+  const PeriodicLoop& loop() const noexcept { return loop_; }
+  PeriodicLoop& loop() noexcept { return loop_; }
+  StatePublisher& publisher() noexcept { return *publisher_; }
+  const policy::RejectCounters* rejects() const noexcept { return receiver_ ? &receiver_->rejects() : nullptr; }
+  const RuntimeConfig& config() const noexcept { return cfg_; }
+
+ private:
+  bool tick(const TickInfo& info) noexcept;
+  void estimate(const hal::SensorFrame& f, const policy::TickPlan* plan, int plan_tick) noexcept;
+
+  Clock& clock_;
+  hal::Backend& hal_;
+  policy::PolicySource* source_;
+  RuntimeConfig cfg_;
+  std::unique_ptr<PlanBuffer> plans_;
+  std::unique_ptr<TelemetryRing> ring_;
+  std::unique_ptr<PolicyReceiver> receiver_;
+  std::unique_ptr<StatePublisher> publisher_;
+  Watchdog watchdog_;
+  PeriodicLoop loop_;
+  std::atomic<policy::TrackingMode> mode_;
+  bool stopped_ = true;
+
+  // RT-thread state (preallocated, owned by the tick).
+  hal::SensorFrame frame_;
+  policy::MeasuredState x_;
+  policy::EvalOutput eval_;
+  hal::JointCommand cmd_;
+  std::array<double, hal::kNumJoints> last_cmd_{};
+  std::array<double, policy::kNdx> dx_{};
+  TickRecord rec_;
+  bool have_plan_ = false;
+  bool first_tick_ = true;
+  std::array<double, 7> last_base_q_{0, 0, hal::kHalfSittingWaistHeight, 1, 0, 0, 0};
+
+  // Counters written by the tick, read by status().
+  std::atomic<std::uint64_t> hal_errors_{0}, clamped_ticks_{0}, nonfinite_{0}, switches_{0};
+  std::atomic<std::int64_t> policy_age_{-1};
+  std::atomic<std::int64_t> rt_done_ns_{INT64_MIN};  // clock time of the last finished tick
+};
+
+}  // namespace hrp2::rt

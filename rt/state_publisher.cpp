@@ -1,0 +1,97 @@
+// rt/state_publisher.cpp — draining telemetry to the link and the log.
+#include "rt/state_publisher.h"
+
+#include <pthread.h>
+
+#include <cerrno>
+#include <cstring>
+#include <ctime>
+
+namespace hrp2::rt {
+
+StatePublisher::StatePublisher(TelemetryRing& ring, policy::StateSink* sink, PublisherConfig cfg, Decorate decorate)
+    : ring_(ring), sink_(sink), cfg_(std::move(cfg)), decorate_(std::move(decorate)) {
+  if (cfg_.state_every < 1) cfg_.state_every = 1;
+}
+
+StatePublisher::~StatePublisher() { stop(); }
+
+Status StatePublisher::start() {
+  if (!cfg_.log_path.empty()) {
+    log_ = std::fopen(cfg_.log_path.c_str(), "w");
+    if (log_ == nullptr) return makeError("cannot write log '" + cfg_.log_path + "': " + std::strerror(errno));
+    std::fprintf(log_, "tick,t_s,mode,applied,plan_seq,plan_age_ms,plan_tick,clamped,compute_us");
+    for (int j = 0; j < hal::kNumJoints; ++j) std::fprintf(log_, ",q%d", j);
+    for (int j = 0; j < hal::kNumJoints; ++j) std::fprintf(log_, ",cmd%d", j);
+    std::fprintf(log_, ",base_x,base_y,base_z,base_qw,base_qx,base_qy,base_qz\n");
+  }
+  stop_.store(false);
+  thread_ = std::thread([this] {
+    pthread_setname_np(pthread_self(), "hrp2-rt-pub");
+    while (!stop_.load(std::memory_order_acquire)) {
+      drain();
+      const timespec pause{0, 1'000'000};  // 1 ms: the ring holds ~1 s at 1 kHz
+      nanosleep(&pause, nullptr);
+    }
+    drain();
+  });
+  return Status::Ok();
+}
+
+void StatePublisher::stop() {
+  stop_.store(true, std::memory_order_release);
+  if (thread_.joinable()) thread_.join();
+  if (log_ != nullptr) {
+    std::fclose(log_);
+    log_ = nullptr;
+  }
+}
+
+bool StatePublisher::latest(TickRecord& out) {
+  if (latest_.update()) have_latest_ = true;
+  if (!have_latest_) return false;
+  out = latest_.readSlot();
+  return true;
+}
+
+void StatePublisher::drain() {
+  TickRecord r;
+  bool any = false;
+  while (ring_.tryPop(r)) {
+    any = true;
+    if (log_ != nullptr) writeCsv(r);
+    if (sink_ != nullptr && r.tick % static_cast<std::uint64_t>(cfg_.state_every) == 0) {
+      policy::RobotStateMsg m;
+      m.seq = r.tick;
+      m.stamp_ns = r.stamp_ns;
+      m.q = r.q;
+      m.v = r.v;
+      m.base_measured = r.base_measured;
+      m.mode = r.mode;
+      m.active_policy_seq = r.plan_seq;
+      m.active_policy_measured_ns = r.plan_measured_ns;
+      if (decorate_) decorate_(m);
+      sink_->publish(m);
+      published_.fetch_add(1, std::memory_order_relaxed);
+    }
+  }
+  if (any) {
+    latest_.writeSlot() = r;
+    latest_.publish();
+  }
+}
+
+void StatePublisher::writeCsv(const TickRecord& r) {
+  const double age_ms = r.plan_seq != 0 ? static_cast<double>(r.stamp_ns - r.plan_measured_ns) * 1e-6 : -1.0;
+  std::fprintf(log_, "%llu,%.6f,%s,%s,%llu,%.3f,%d,%u,%.2f", static_cast<unsigned long long>(r.tick),
+               static_cast<double>(r.stamp_ns) * 1e-9, policy::toString(r.mode).data(),
+               policy::toString(r.applied).data(), static_cast<unsigned long long>(r.plan_seq), age_ms, r.plan_tick,
+               r.clamped, static_cast<double>(r.compute_us));
+  for (int j = 0; j < hal::kNumJoints; ++j) std::fprintf(log_, ",%.6f", r.q[static_cast<std::size_t>(hal::kJointQ0 + j)]);
+  for (int j = 0; j < hal::kNumJoints; ++j) std::fprintf(log_, ",%.6f", r.cmd[static_cast<std::size_t>(j)]);
+  for (int i = 0; i < 7; ++i) std::fprintf(log_, ",%.6f", r.q[static_cast<std::size_t>(i)]);
+  std::fputc('\n', log_);
+  logged_.fetch_add(1, std::memory_order_relaxed);
+}
+
+}  // namespace hrp2::rt

@@ -1,0 +1,62 @@
+// rt/state_publisher.h — the publisher thread: telemetry out of the RT path.
+//
+// Owns the non-RT thread that drains the RT thread's TelemetryRing, turns
+// each TickRecord into a RobotStateMsg for the link's StateSink (every
+// `state_every`-th tick), and writes every record as a CSV line when a log
+// file is given. It is the only consumer of the ring.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <cstdio>
+#include <functional>
+#include <string>
+#include <thread>
+
+#include "policy/link.h"
+#include "rt/error.h"
+#include "rt/telemetry.h"
+#include "rt/triple_buffer.h"
+
+namespace hrp2::rt {
+
+struct PublisherConfig {
+  int state_every = 1;     // publish one state per this many ticks
+  std::string log_path;    // CSV of every tick; empty: none
+};
+
+class StatePublisher {
+ public:
+  // `extra` (optional) fills per-message fields the ring does not carry.
+  using Decorate = std::function<void(policy::RobotStateMsg&)>;
+
+  StatePublisher(TelemetryRing& ring, policy::StateSink* sink, PublisherConfig cfg, Decorate decorate = {});
+  ~StatePublisher();
+  StatePublisher(const StatePublisher&) = delete;
+  StatePublisher& operator=(const StatePublisher&) = delete;
+
+  Status start();  // opens the log; fails with a clear message if it cannot
+  void stop();     // drains what is left, closes the log
+
+  std::uint64_t published() const noexcept { return published_.load(std::memory_order_relaxed); }
+  std::uint64_t logged() const noexcept { return logged_.load(std::memory_order_relaxed); }
+  // The newest record drained (for the status line). One reader thread only.
+  bool latest(TickRecord& out);
+
+ private:
+  void drain();
+  void writeCsv(const TickRecord& r);
+
+  TelemetryRing& ring_;
+  policy::StateSink* sink_;
+  PublisherConfig cfg_;
+  Decorate decorate_;
+  std::FILE* log_ = nullptr;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+  std::atomic<std::uint64_t> published_{0}, logged_{0};
+  TripleBuffer<TickRecord> latest_;
+  bool have_latest_ = false;  // reader side
+};
+
+}  // namespace hrp2::rt

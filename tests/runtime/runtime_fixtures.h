@@ -1,0 +1,79 @@
+// Test sources and backends for the runtime tests.
+#pragma once
+
+#include <atomic>
+#include <climits>
+#include <functional>
+
+#include "hal/hal.h"
+#include "policy/link.h"
+#include "policy/wave_policy.h"
+#include "rt/clock.h"
+
+namespace hrp2::rt::testing {
+
+// Wave policies every `period_ns` on the runtime clock, except inside
+// [gap_from_ns, gap_to_ns); `damage(seq, policy)` may spoil some.
+class ScheduledSource final : public policy::PolicySource {
+ public:
+  ScheduledSource(Clock& clock, std::int64_t period_ns) : clock_(clock), period_(period_ns), due_(clock.nowNs()) {}
+  std::int64_t gap_from_ns = INT64_MAX, gap_to_ns = INT64_MAX;
+  std::function<void(std::uint64_t, policy::Policy&)> damage;
+  std::atomic<std::uint64_t> produced{0};
+
+  policy::SourceEvent next(policy::Policy& out, std::int64_t timeout_ns) override {
+    skipGap();
+    if (!waitUntil(clock_, due_, timeout_ns)) return {policy::SourceEvent::Kind::kTimeout, policy::Reject::kNone};
+    const std::int64_t now = clock_.nowNs();
+    policy::makeWavePolicy({}, now, 0, ++seq_, out);
+    if (damage) damage(seq_, out);
+    due_ += period_;
+    produced.fetch_add(1);
+    return {policy::SourceEvent::Kind::kPolicy, policy::Reject::kNone};
+  }
+  std::string_view describe() const override { return "scheduled"; }
+  std::int64_t nextGenNs() const noexcept override {
+    return (due_ >= gap_from_ns && due_ < gap_to_ns) ? gap_to_ns : due_;
+  }
+
+ private:
+  void skipGap() {
+    if (due_ >= gap_from_ns && due_ < gap_to_ns) due_ = gap_to_ns;
+  }
+  Clock& clock_;
+  std::int64_t period_, due_;
+  std::uint64_t seq_ = 0;
+};
+
+// A backend that follows commands exactly and faults on request.
+class EchoBackend final : public hal::Backend {
+ public:
+  explicit EchoBackend(Clock& clock) : clock_(clock) { q_ = hal::halfSittingJoints(); }
+  std::string_view name() const noexcept override { return "echo"; }
+  std::atomic<bool> fault_now{false};
+  std::atomic<std::uint64_t> writes{0};
+
+ protected:
+  Status onConfigure() override { return Status::Ok(); }
+  Status onActivate() override { return Status::Ok(); }
+  Status onDeactivate() override { return Status::Ok(); }
+  Status onRecover() override { return Status::Ok(); }
+  hal::IoStatus doRead(hal::SensorFrame& f) noexcept override {
+    if (fault_now.load()) raiseFault(hal::FaultCause::kNoResponse, 19, 0, "test: drive silent");
+    f.stamp_ns = clock_.nowNs();
+    f.joints.q = q_;
+    f.joints.qd.fill(0.0);
+    return hal::IoStatus::kOk;
+  }
+  hal::IoStatus doWrite(const hal::JointCommand& c) noexcept override {
+    q_ = c.q;
+    writes.fetch_add(1, std::memory_order_relaxed);
+    return hal::IoStatus::kOk;
+  }
+
+ private:
+  Clock& clock_;
+  std::array<double, hal::kNumJoints> q_{};
+};
+
+}  // namespace hrp2::rt::testing
