@@ -41,9 +41,9 @@
           iterations="50" tolerance="1e-10"/>
 
   <!-- Explicit sizes: 8 foot/floor contacts in stance plus hands on the table
-       and the odd self-collision; the stack (60000 mjtNum, 480 kB) is checked in tests/model:
-       standing uses about 4400. -->
-  <size njmax="300" nconmax="60" nstack="60000"/>
+       and the odd self-collision; the stack (100000 mjtNum, 800 kB) is checked in tests/model:
+       standing uses about 4400, the implicit planning copy 31000. -->
+  <size njmax="300" nconmax="60" nstack="100000"/>
 
   <default>
     <joint limited="true" damping="0"/>
