@@ -1,0 +1,251 @@
+// drivers/sim/plant.cpp — physics, delay line, encoders, ground truth.
+#include "drivers/sim/plant.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <numbers>
+
+#include "offboard/model/mujoco_errors.h"
+
+namespace hrp2::sim {
+
+namespace {
+void stepCall(void* p) {
+  auto* pair = static_cast<std::pair<const mjModel*, mjData*>*>(p);
+  mj_step(pair->first, pair->second);
+}
+
+double tiltOf(const double* quat) {
+  const double r22 = 1.0 - 2.0 * (quat[1] * quat[1] + quat[2] * quat[2]);
+  return std::acos(std::clamp(r22, -1.0, 1.0));
+}
+
+void copyText(char* dst, std::size_t n, const char* a, const char* b = "") {
+  std::size_t k = 0;
+  for (const char* s : {a, b}) {
+    while (*s != '\0' && k + 1 < n) dst[k++] = *s++;
+  }
+  dst[k] = '\0';
+}
+}  // namespace
+
+Expected<std::unique_ptr<Plant>> Plant::create(const SimConfig& cfg) {
+  model::ModelOptions o;
+  o.scene = cfg.scene;
+  o.actuation = model::Actuation::kPosition;
+  o.timestep = 1.0 / cfg.rate_hz;
+  o.gains_file = cfg.gains_file;
+  o.model_dir = cfg.model_dir;
+  auto hm = model::loadHrp2(o);
+  if (!hm) return makeError("sim: " + hm.error().message);
+  auto d = model::makeData(hm->model.get());
+  if (!d) return makeError("sim: " + d.error().message);
+  return std::unique_ptr<Plant>(new Plant(cfg, std::move(hm.value()), std::move(d.value())));
+}
+
+Plant::Plant(const SimConfig& cfg, model::Hrp2Model hm, model::DataPtr d)
+    : cfg_(cfg),
+      hm_(std::move(hm)),
+      data_(std::move(d)),
+      m_(hm_.model.get()),
+      d_(data_.get()),
+      pending_(std::make_unique<Pending[]>(kDelaySlots)),
+      rng_(cfg.seed * 0x9E3779B97F4A7C15ull + 0x2545F4914F6CDD1Dull) {
+  // Model mismatch: what the robot is, against what the solver believes.
+  for (int b = 1; b < m_->nbody; ++b) {
+    if (m_->body_rootid[b] != hm_.ids.base_body) continue;
+    m_->body_mass[b] *= cfg.mass_scale;
+    for (int k = 0; k < 3; ++k) m_->body_inertia[3 * b + k] *= cfg.mass_scale;
+  }
+  true_gains_ = hm_.gains;
+  for (auto& g : true_gains_.joint) {
+    g.k1 *= 1.0 + cfg.gain_error;
+    g.k2 *= 1.0 + cfg.gain_error;
+  }
+  (void)model::setGains(m_, hm_.ids, true_gains_);  // positive by construction
+  for (int i = 0; i < hal::kNumJoints; ++i) {
+    m_->dof_frictionloss[hm_.ids.dof_adr[static_cast<std::size_t>(i)]] = cfg.friction_nm;
+  }
+  reset();
+}
+
+void Plant::reset() noexcept {
+  model::resetHalfSitting(hm_, d_);
+  if (cfg_.scene == model::Scene::kHanging) {
+    // Hung from the crane 1 m up (the weld's anchor): start there.
+    d_->qpos[2] = 1.0;
+    mj_forward(m_, d_);
+  }
+  steps_ = 0;
+  health_ = PlantHealth::kOk;
+  failure_[0] = '\0';
+  pending_head_ = pending_tail_ = 0;
+  bad_qacc_warnings0_ = d_->warning[mjWARN_BADQACC].number;
+}
+
+void Plant::command(const hal::JointCommand& cmd, double t_now) noexcept {
+  if (pending_head_ - pending_tail_ == kDelaySlots) ++pending_tail_;  // full: the oldest is superseded
+  Pending& p = pending_[pending_head_ % kDelaySlots];
+  p.t_apply = t_now + cfg_.latency_ms * 1e-3;
+  for (int i = 0; i < hal::kNumJoints; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const auto& j = hal::joints()[k];
+    p.q[k] = std::clamp(cmd.q[k], j.lower_rad, j.upper_rad);
+  }
+  ++pending_head_;
+  if (cfg_.latency_ms == 0.0) applyDueCommands();
+}
+
+void Plant::applyDueCommands() noexcept {
+  // Half a step of slack so a target stamped "now" applies on this step.
+  const double now = d_->time + 0.5 * m_->opt.timestep;
+  while (pending_tail_ != pending_head_) {
+    const Pending& p = pending_[pending_tail_ % kDelaySlots];
+    if (p.t_apply > now) break;
+    for (int i = 0; i < hal::kNumJoints; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      d_->ctrl[hm_.ids.actuator[k]] = p.q[k];
+    }
+    ++pending_tail_;
+  }
+}
+
+PlantHealth Plant::step() noexcept {
+  if (health_ != PlantHealth::kOk) return health_;
+  applyDueCommands();
+  std::pair<const mjModel*, mjData*> args{m_, d_};
+  char err[128];
+  if (!model::guarded(stepCall, &args, err, sizeof err)) {
+    health_ = PlantHealth::kMuJoCoError;
+    copyText(failure_, sizeof failure_, "MuJoCo error: ", err);
+    return health_;
+  }
+  ++steps_;
+  checkHealth();
+  return health_;
+}
+
+PlantHealth Plant::advanceTo(double t) noexcept {
+  const double h = m_->opt.timestep;
+  while (health_ == PlantHealth::kOk && d_->time < t - 0.5 * h) step();
+  return health_;
+}
+
+void Plant::checkHealth() noexcept {
+  if (d_->warning[mjWARN_BADQACC].number != bad_qacc_warnings0_) {
+    health_ = PlantHealth::kDiverged;
+    copyText(failure_, sizeof failure_, "plant diverged (bad acceleration; MuJoCo reset the state)");
+    return;
+  }
+  for (int k = 0; k < m_->nq; ++k) {
+    if (!std::isfinite(d_->qpos[k])) {
+      health_ = PlantHealth::kDiverged;
+      copyText(failure_, sizeof failure_, "plant diverged (NaN in the state)");
+      return;
+    }
+  }
+  for (int k = 0; k < m_->nv; ++k) {
+    if (!std::isfinite(d_->qvel[k])) {
+      health_ = PlantHealth::kDiverged;
+      copyText(failure_, sizeof failure_, "plant diverged (NaN in the velocities)");
+      return;
+    }
+  }
+  if (cfg_.scene == model::Scene::kHanging) return;
+  if (d_->qpos[2] < cfg_.fall_height_m) {
+    health_ = PlantHealth::kFell;
+    copyText(failure_, sizeof failure_, "robot fell (base below fall_height_m)");
+  } else if (tiltOf(d_->qpos + 3) > cfg_.fall_tilt_deg * std::numbers::pi / 180.0) {
+    health_ = PlantHealth::kFell;
+    copyText(failure_, sizeof failure_, "robot fell (base tilted beyond fall_tilt_deg)");
+  }
+}
+
+double Plant::gaussian() noexcept {  // xorshift64* + Box-Muller: deterministic, allocation-free
+  if (has_spare_) {
+    has_spare_ = false;
+    return spare_gaussian_;
+  }
+  auto uniform = [this] {
+    rng_ ^= rng_ >> 12;
+    rng_ ^= rng_ << 25;
+    rng_ ^= rng_ >> 27;
+    return (static_cast<double>((rng_ * 0x2545F4914F6CDD1Dull) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
+  };
+  const double u1 = uniform(), u2 = uniform();
+  const double r = std::sqrt(-2.0 * std::log(u1));
+  spare_gaussian_ = r * std::sin(2.0 * std::numbers::pi * u2);
+  has_spare_ = true;
+  return r * std::cos(2.0 * std::numbers::pi * u2);
+}
+
+void Plant::sense(hal::SensorFrame& out) noexcept {
+  for (int i = 0; i < hal::kNumJoints; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    std::int32_t c = hal::radToCounts(i, d_->qpos[hm_.ids.qpos_adr[k]]);
+    if (cfg_.noise_counts > 0.0) c += static_cast<std::int32_t>(std::lround(gaussian() * cfg_.noise_counts));
+    out.joints.counts[k] = c;
+    out.joints.q[k] = hal::countsToRad(i, c);
+    out.joints.qd[k] = d_->qvel[hm_.ids.dof_adr[k]];
+  }
+  hal::BaseState& b = out.base;
+  b.has_orientation = true;
+  b.has_pose = true;
+  for (int k = 0; k < 4; ++k) b.quat[static_cast<std::size_t>(k)] = d_->qpos[3 + k];
+  for (int k = 0; k < 3; ++k) {
+    const auto kk = static_cast<std::size_t>(k);
+    b.pos[kk] = d_->qpos[k];
+    b.linvel[kk] = d_->qvel[k];
+    b.gyro[kk] = d_->qvel[3 + k] + (cfg_.gyro_noise > 0.0 ? gaussian() * cfg_.gyro_noise : 0.0);
+  }
+}
+
+void Plant::groundTruth(GroundTruth& g) const noexcept {
+  const model::Hrp2Ids& ids = hm_.ids;
+  g.t = d_->time;
+  for (int k = 0; k < 3; ++k) {
+    const auto kk = static_cast<std::size_t>(k);
+    g.base_pos[kk] = d_->qpos[k];
+    g.base_linvel[kk] = d_->qvel[k];
+    g.right_hand_pos[kk] = d_->site_xpos[3 * ids.right_hand_site + k];
+    g.left_hand_pos[kk] = d_->site_xpos[3 * ids.left_hand_site + k];
+    g.right_foot_pos[kk] = d_->site_xpos[3 * ids.right_foot_site + k];
+    g.left_foot_pos[kk] = d_->site_xpos[3 * ids.left_foot_site + k];
+    g.com[kk] = d_->subtree_com[3 * ids.base_body + k];
+  }
+  for (int k = 0; k < 4; ++k) g.base_quat[static_cast<std::size_t>(k)] = d_->qpos[3 + k];
+  g.tilt_rad = tiltOf(d_->qpos + 3);
+  g.right_sole_force = {};
+  g.left_sole_force = {};
+  g.right_hand_contact_n = 0.0;
+  g.left_hand_contact_n = 0.0;
+  auto handOf = [&](int geom) {
+    const int b = m_->geom_bodyid[geom];
+    const int parent = m_->body_parentid[b];
+    if (b == ids.right_hand_body || parent == ids.right_hand_body) return 1;
+    if (b == ids.left_hand_body || parent == ids.left_hand_body) return 2;
+    return 0;
+  };
+  for (int c = 0; c < d_->ncon; ++c) {
+    const mjContact& con = d_->contact[c];
+    if (con.efc_address < 0) continue;
+    mjtNum f[6];
+    mj_contactForce(m_, d_, c, f);
+    // f is in the contact frame, acting on geom2 (the normal points from geom1 to geom2).
+    double world[3];
+    for (int k = 0; k < 3; ++k) world[k] = f[0] * con.frame[k] + f[1] * con.frame[3 + k] + f[2] * con.frame[6 + k];
+    for (int side = 0; side < 2; ++side) {
+      const int sole = side == 0 ? ids.right_sole_geom : ids.left_sole_geom;
+      auto& acc = side == 0 ? g.right_sole_force : g.left_sole_force;
+      const double sign = con.geom2 == sole ? 1.0 : (con.geom1 == sole ? -1.0 : 0.0);
+      for (int k = 0; k < 3; ++k) acc[static_cast<std::size_t>(k)] += sign * world[k];
+    }
+    const int h = std::max(handOf(con.geom1), handOf(con.geom2));
+    if (h == 1) g.right_hand_contact_n += std::abs(f[0]);
+    if (h == 2) g.left_hand_contact_n += std::abs(f[0]);
+  }
+  g.fell = health_ == PlantHealth::kFell;
+}
+
+}  // namespace hrp2::sim

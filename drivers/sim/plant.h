@@ -1,0 +1,90 @@
+// drivers/sim/plant.h — the simulated HRP-2: MuJoCo physics behind encoders.
+//
+// Owns one mjModel (the position-driven HRP-2 with the configured mismatch
+// applied: mass scale, servo gain error, joint dry friction, the plant's own
+// gains file) and its mjData, the command delay line (latency), the encoder
+// quantization and sensor noise, and the ground-truth extraction. It knows
+// nothing about threads or clocks: its owner calls advanceTo() from one
+// thread at a time. After create(), every member function is
+// allocation-free and lock-free (MuJoCo's step uses the preallocated mjData
+// stack; errors in it are caught by model::guarded()).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+
+#include "drivers/sim/ground_truth.h"
+#include "drivers/sim/sim_config.h"
+#include "hal/hal.h"
+#include "offboard/model/hrp2_model.h"
+
+namespace hrp2::sim {
+
+enum class PlantHealth : std::uint8_t { kOk, kFell, kDiverged, kMuJoCoError };
+
+class Plant {
+ public:
+  static Expected<std::unique_ptr<Plant>> create(const SimConfig& cfg);
+
+  // Back to half-sitting at t = 0, servo targets = half-sitting, delay line empty.
+  void reset() noexcept;
+
+  double time() const noexcept { return d_->time; }
+  double timestep() const noexcept { return m_->opt.timestep; }
+  std::uint64_t steps() const noexcept { return steps_; }
+
+  // Queue position targets that take effect at plant time t_now + latency.
+  // Targets are clamped to the joint ranges (the servo's ctrlrange).
+  void command(const hal::JointCommand& cmd, double t_now) noexcept;
+
+  // Steps until time() >= t - timestep/2; stops early if the plant fails.
+  PlantHealth advanceTo(double t) noexcept;
+  PlantHealth step() noexcept;
+  PlantHealth health() const noexcept { return health_; }
+  const char* failure() const noexcept { return failure_; }
+
+  // Encoders (quantized to the description's counts, plus noise), joint
+  // velocities, and the base slot (waist orientation, gyro, ground-truth
+  // pose). stamp_ns is left to the caller.
+  void sense(hal::SensorFrame& out) noexcept;
+  void groundTruth(GroundTruth& out) const noexcept;
+
+  const mjModel* model() const noexcept { return m_; }
+  const mjData* data() const noexcept { return d_; }
+  const model::Hrp2Ids& ids() const noexcept { return hm_.ids; }
+  const model::ServoGains& trueGains() const noexcept { return true_gains_; }
+  const SimConfig& config() const noexcept { return cfg_; }
+
+ private:
+  Plant(const SimConfig& cfg, model::Hrp2Model hm, model::DataPtr d);
+  void applyDueCommands() noexcept;
+  double gaussian() noexcept;
+  void checkHealth() noexcept;
+
+  SimConfig cfg_;
+  model::Hrp2Model hm_;
+  model::DataPtr data_;
+  mjModel* m_;
+  mjData* d_;
+  model::ServoGains true_gains_;
+  std::uint64_t steps_ = 0;
+  PlantHealth health_ = PlantHealth::kOk;
+  char failure_[160] = {};
+  int bad_qacc_warnings0_ = 0;
+
+  // Delay line: targets with the plant time they take effect.
+  struct Pending {
+    double t_apply;
+    std::array<double, hal::kNumJoints> q;
+  };
+  static constexpr std::size_t kDelaySlots = 1024;  // 1 s of latency at 1 kHz commands
+  std::unique_ptr<Pending[]> pending_;
+  std::size_t pending_head_ = 0, pending_tail_ = 0;
+
+  std::uint64_t rng_;
+  double spare_gaussian_ = 0.0;
+  bool has_spare_ = false;
+};
+
+}  // namespace hrp2::sim
