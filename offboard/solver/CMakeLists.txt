@@ -11,5 +11,5 @@ add_library(hrp2_solver
   ilqr.cpp
   holding_controls.cpp)
 target_include_directories(hrp2_solver PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hrp2_solver PUBLIC mujoco::mujoco hrp2_rtcore Threads::Threads PRIVATE Eigen3::Eigen)
+target_link_libraries(hrp2_solver PUBLIC hrp2_model mujoco::mujoco hrp2_rtcore Threads::Threads PRIVATE Eigen3::Eigen)
 hrp2_target_defaults(hrp2_solver)

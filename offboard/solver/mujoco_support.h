@@ -1,60 +1,40 @@
-// offboard/solver/mujoco_support.h — owning MuJoCo handles and its errors.
+// offboard/solver/mujoco_support.h — MuJoCo handles and guarded engine calls.
 //
-// Owns the project's use of MuJoCo's global state from the solver side:
-// RAII handles for mjModel/mjData, serialised model loading (mj_loadXML
-// keeps global parser state), and error/warning handlers that record
-// instead of exiting. MuJoCo's default error handler calls exit(); the
-// handler installed here records the message and throws MujocoError, which
-// unwinds through libmujoco (built with unwind tables on Debian) to the
-// nearest guard (guarded(), the solver's entry points), where it becomes an
-// Error value. Warnings are counted and the last one kept; they never print.
+// Owns the solver's side of MuJoCo's global state. The process-wide error
+// and warning handlers belong to offboard/model (mujoco_errors.h: a MuJoCo
+// error inside a guarded call leaves it by longjmp and comes back as a
+// message; outside one it aborts); this unit wraps them for the solver:
+// guardedCall() for one work item of a parallel loop (fixed-size message,
+// no allocation), guarded() for set-up code (an Error value), and loading
+// of model files other than the HRP-2 (test models, serialised: the XML
+// parser keeps global state). Work inside a guard must keep no objects
+// with non-trivial destructors alive across MuJoCo calls.
 #pragma once
 
 #include <cstdint>
-#include <cstdio>
-#include <exception>
-#include <memory>
 #include <string>
 
 #include <mujoco/mujoco.h>
 
+#include "offboard/model/hrp2_model.h"
+#include "offboard/model/mujoco_errors.h"
 #include "rt/error.h"
 
 namespace hrp2::mj {
 
-struct ModelDeleter {
-  void operator()(mjModel* m) const noexcept { mj_deleteModel(m); }
-};
-struct DataDeleter {
-  void operator()(mjData* d) const noexcept { mj_deleteData(d); }
-};
-using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
-using DataPtr = std::unique_ptr<mjData, DataDeleter>;
+using ModelPtr = model::ModelPtr;
+using DataPtr = model::DataPtr;
 
-// What the error handler throws. what() is MuJoCo's message.
-class MujocoError final : public std::exception {
- public:
-  explicit MujocoError(const char* msg);
-  const char* what() const noexcept override { return msg_; }
+// Installs offboard/model's handlers (idempotent, thread-safe).
+inline void installHandlers() noexcept { model::installMuJoCoHandlers(); }
 
- private:
-  char msg_[512];
-};
-
-// Installs the recording handlers (idempotent, thread-safe). Every entry
-// point below calls it; call it yourself before using MuJoCo directly.
-void installHandlers();
-
-// Loads an MJCF/URDF file; the message names the file and MuJoCo's reason.
+// Loads an MJCF file; the message names the file and MuJoCo's reason.
 Expected<ModelPtr> loadModel(const std::string& path);
-// Same, from an XML string (written to a temporary file: 2.2.2 has no VFS
-// loader for strings that resolves relative includes).
+// Same, from an XML string (through a temporary file).
 Expected<ModelPtr> loadModelFromString(const std::string& xml);
-Expected<DataPtr> makeData(const mjModel* m);
+inline Expected<DataPtr> makeData(const mjModel* m) { return model::makeData(m); }
 
-// Warnings raised through mju_warning since start (all threads).
-std::uint64_t warningCount() noexcept;
-std::string lastWarning();
+inline std::uint64_t warningCount() noexcept { return model::warningCount(); }
 
 // A MuJoCo error message, fixed size (no allocation on the error path).
 struct ErrorText {
@@ -62,18 +42,11 @@ struct ErrorText {
   bool set() const noexcept { return text[0] != 0; }
 };
 
-// Runs fn() (which must keep no objects with non-trivial destructors
-// alive across MuJoCo calls: a guard may leave it by longjmp); returns
-// false with MuJoCo's message in err on an engine error. Allocation-free.
+// Runs fn(); false with MuJoCo's message in err on an engine error.
 template <class F>
 bool guardedCall(F& fn, ErrorText& err) noexcept {
-  try {
-    fn();
-    return true;
-  } catch (const MujocoError& e) {
-    std::snprintf(err.text, sizeof(err.text), "%s", e.what());
-    return false;
-  }
+  return model::guarded([](void* p) { (*static_cast<F*>(p))(); }, static_cast<void*>(&fn), err.text,
+                        sizeof(err.text));
 }
 
 // Runs fn(); a MuJoCo error inside becomes an Error naming `what`.
