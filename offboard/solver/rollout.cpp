@@ -16,6 +16,19 @@ bool finite(const double* v, int n) noexcept {
   return true;
 }
 
+// MuJoCo's checkPos/checkVel/checkAcc reset the data (to qpos0, time 0) on a
+// bad state and count a warning; mj_resetData clears the counters before
+// counting, so they are cleared here before every step and read after it.
+void clearBadWarnings(mjData* d) noexcept {
+  d->warning[mjWARN_BADQPOS].number = 0;
+  d->warning[mjWARN_BADQVEL].number = 0;
+  d->warning[mjWARN_BADQACC].number = 0;
+}
+bool badStep(const mjData* d, double t_expected) noexcept {
+  return d->warning[mjWARN_BADQPOS].number > 0 || d->warning[mjWARN_BADQVEL].number > 0 ||
+         d->warning[mjWARN_BADQACC].number > 0 || std::fabs(d->time - t_expected) > 1e-9;
+}
+
 }  // namespace
 
 double rollout(const mjModel* m, mjData* d, const ControlMap& controls, const Objective& objective,
@@ -29,7 +42,6 @@ double rollout(const mjModel* m, mjData* d, const ControlMap& controls, const Ob
   std::copy(x0, x0 + nx, out.xAt(0));
   setState(m, d, x0);
   if (warmstart0 != nullptr) std::copy(warmstart0, warmstart0 + m->nv, d->qacc_warmstart);
-  const int bad0 = d->warning[mjWARN_BADQACC].number;
   double* term_costs = out.nterms > 0 ? out.term_cost.data() : nullptr;
 
   for (int k = 0; k < N; ++k) {
@@ -55,13 +67,14 @@ double rollout(const mjModel* m, mjData* d, const ControlMap& controls, const Ob
     controls.apply(u, d->ctrl);
     std::copy(d->qacc_warmstart, d->qacc_warmstart + m->nv, out.warmstartAt(k));
 
+    clearBadWarnings(d);
     mj_step1(m, d);
     const KnotInfo info{k, d->time, false};
     out.cost[static_cast<std::size_t>(k)] = objective.cost(m, d, u, info, term_costs, ws);
     mj_step2(m, d);
 
     getState(m, d, out.xAt(k + 1));
-    if (!finite(out.xAt(k + 1), nx) || d->warning[mjWARN_BADQACC].number != bad0) {
+    if (!finite(out.xAt(k + 1), nx) || badStep(d, out.timeAt(k) + m->opt.timestep)) {
       out.diverged = true;
       out.total = std::numeric_limits<double>::infinity();
       return out.total;

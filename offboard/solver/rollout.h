@@ -6,7 +6,7 @@
 // (k and K optional), one physics step per knot (mj_step1, the knot's cost
 // on the stages it computed, mj_step2), then the terminal cost at x_N. A
 // rollout diverges when a state turns non-finite or MuJoCo flags a bad
-// acceleration (its checkAcc would silently reset the state); its cost is
+// state (its checkPos/Vel/Acc would silently reset the data to qpos0); its cost is
 // then +inf. Runs on the caller's mjData and workspace; no allocation.
 #pragma once
 

@@ -1,5 +1,6 @@
 # tests/solver: the solver's correctness tests (label solver) and, when
 # HRP2_BENCH, its Google Benchmark. Costs per test are in each file's header.
+include(${PROJECT_SOURCE_DIR}/offboard/solver/SolverArch.cmake)
 hrp2_add_gtest(solver_core_test
   SOURCES box_qp_test.cpp lq_test.cpp
   LIBS hrp2_solver hrp2_cost Eigen3::Eigen
@@ -20,3 +21,7 @@ hrp2_add_gtest(task_test
   SOURCES task_test.cpp
   LIBS hrp2_task hrp2_solver hrp2_cost
   LABEL solver)
+
+foreach(_t solver_core_test solver_terms_test solver_toy_test solver_alloc_test task_test)
+  hrp2_solver_arch(${_t})
+endforeach()

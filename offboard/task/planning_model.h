@@ -1,0 +1,36 @@
+// offboard/task/planning_model.h — the HRP-2 model the solver plans on.
+//
+// Owns the solver's own levers on top of offboard/model's planning copy
+// (20 ms step, softened contacts, few constraint iterations): the
+// integrator and what it implies. MuJoCo 2.2.2's implicit integrator makes a
+// finite-difference derivative ~3x dearer than semi-implicit Euler on this
+// model (8 vs 2.5 ms per knot torque-driven, 17 vs 2 ms position-driven,
+// measured on the 2-core VM), so the task files plan with Euler. Euler
+// integrates joint damping implicitly but actuator damping explicitly, so
+// for the position servos mu = K1 (u - q) - K2 q̇ the K2 term is moved
+// from the actuator's bias into the joint's damping: the same force law,
+// stable at 20 ms (h K1 ≤ 2 K2 + 4 I / h holds with K2 = K1 / 100), except
+// that the servo's force limit no longer clips the damping part.
+// Also here: the settled half-sitting state a test or benchmark starts
+// from (the position planning copy standing on its own servos).
+#pragma once
+
+#include <vector>
+
+#include "offboard/model/hrp2_model.h"
+#include "offboard/task/task_spec.h"
+
+namespace hrp2::task {
+
+model::ModelOptions modelOptions(const ModelSpec& spec, double dt);
+// Loads the planning copy for the task's model section and knot spacing.
+Expected<model::Hrp2Model> loadPlanningModel(const ModelSpec& spec, double dt);
+// The Euler lever on a compiled model (see the header note).
+void useEulerWithJointDamping(mjModel* m);
+
+// x = (qpos, qvel) of the robot in half-sitting after `seconds` standing on
+// its position servos in the planning copy of `spec`'s scene (so contacts
+// carry the weight at the planning model's own penetration).
+Expected<std::vector<double>> settledHalfSitting(const ModelSpec& spec, double dt, double seconds = 4.0);
+
+}  // namespace hrp2::task

@@ -1,0 +1,61 @@
+// offboard/task/task_instance.cpp — file -> model -> controls -> task -> start.
+#include "offboard/task/task_instance.h"
+
+#include "offboard/solver/holding_controls.h"
+#include "offboard/solver/mujoco_support.h"
+#include "offboard/solver/state_space.h"
+#include "offboard/task/planning_model.h"
+#include "offboard/task/task_builder.h"
+
+namespace hrp2::task {
+
+std::string shippedTaskPath(const std::string& name) { return std::string(HRP2_TASK_DIR) + "/" + name + ".yaml"; }
+
+Expected<TaskInstance> makeTaskInstance(TaskSpec spec) {
+  TaskInstance ti;
+  auto hm = loadPlanningModel(spec.model, spec.dt);
+  if (!hm) return spec.model.where.error("model", hm.error().message);
+  ti.planning = std::move(hm.value());
+  const mjModel* m = ti.planning.model.get();
+  auto c = buildControls(spec, m);
+  if (!c) return c.error();
+  ti.controls = std::move(c.value());
+  auto t = buildTask(spec, m, ti.controls.nu());
+  if (!t) return t.error();
+  ti.task = std::move(t.value());
+  ti.u_hold.assign(static_cast<std::size_t>(ti.controls.nu()), 0.0);
+  ti.spec = std::move(spec);
+  return ti;
+}
+
+Expected<TaskInstance> loadTaskInstance(const std::string& task_file) {
+  auto spec = parseTaskFile(task_file);
+  if (!spec) return spec.error();
+  return makeTaskInstance(std::move(spec.value()));
+}
+
+Status startTaskInstance(TaskInstance& ti, const double* x, double t0) {
+  const mjModel* m = ti.planning.model.get();
+  auto d = model::makeData(m);
+  if (!d) return d.error();
+  mjData* dd = d->get();
+  solver::setState(m, dd, x);
+  // Every actuator's holding control; the held ones keep theirs.
+  const solver::ControlMap all = solver::ControlMap::allActuators(m);
+  std::vector<double> u_all(static_cast<std::size_t>(m->nu));
+  auto r = solver::holdingControls(m, dd, all, u_all.data());
+  if (!r) return r.error();
+  ti.hold_residual = r->base_residual;
+  ti.controls.hold = u_all;
+  ti.controls.extract(u_all.data(), ti.u_hold.data());
+  solver::setState(m, dd, x);
+  Status st = mj::guarded("task start", [&] {
+    mj_fwdPosition(m, dd);
+    mj_fwdVelocity(m, dd);
+  });
+  if (!st) return st;
+  ti.task->start(m, dd, t0, ti.u_hold.data());
+  return {};
+}
+
+}  // namespace hrp2::task
