@@ -121,13 +121,13 @@ Status Ilqr::rolloutNominal(const RolloutPolicy& pol) {
   return Status::Ok();
 }
 
-Status Ilqr::reset(const double* x0, double t0, const double* u) {
+Status Ilqr::reset(const double* x0, double t0, const double* u, const double* K0) {
   const int nu = controls_.nu();
   for (int k = 0; k < s_.knots; ++k) std::copy(u, u + nu, u_ref_.data() + static_cast<std::ptrdiff_t>(k) * nu);
-  return resetWithControls(x0, t0, u_ref_.data());
+  return resetWithControls(x0, t0, u_ref_.data(), K0);
 }
 
-Status Ilqr::resetWithControls(const double* x0, double t0, const double* U) {
+Status Ilqr::resetWithControls(const double* x0, double t0, const double* U, const double* K0) {
   const int nu = controls_.nu();
   if (U != u_ref_.data()) std::copy(U, U + static_cast<std::ptrdiff_t>(s_.knots) * nu, u_ref_.begin());
   std::copy(x0, x0 + space_.nx, x0_.begin());
@@ -138,6 +138,13 @@ Status Ilqr::resetWithControls(const double* x0, double t0, const double* U) {
   std::fill(bp_.kMutable(0), bp_.kMutable(0) + static_cast<std::ptrdiff_t>(s_.knots) * nu, 0.0);
   RolloutPolicy pol;
   pol.u_ref = u_ref_.data();
+  if (K0 != nullptr) {
+    const std::ptrdiff_t gain = static_cast<std::ptrdiff_t>(nu) * space_.ndx;
+    for (int k = 0; k <= s_.knots; ++k) std::copy(x0, x0 + space_.nx, x_ref_.data() + static_cast<std::ptrdiff_t>(k) * space_.nx);
+    for (int k = 0; k < s_.knots; ++k) std::copy(K0, K0 + gain, K_ref_.data() + k * gain);
+    pol.x_ref = x_ref_.data();
+    pol.K = K_ref_.data();
+  }
   return rolloutNominal(pol);
 }
 

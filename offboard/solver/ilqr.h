@@ -76,9 +76,11 @@ class Ilqr {
   Ilqr& operator=(const Ilqr&) = delete;
 
   // A fresh problem: x0 (nx) at time t0, constant controls u (nu) on every
-  // knot, or per-knot controls U (N x nu). Rolls the nominal out; no gains.
-  Status reset(const double* x0, double t0, const double* u);
-  Status resetWithControls(const double* x0, double t0, const double* U);
+  // knot, or per-knot controls U (N x nu). Rolls the nominal out, open loop
+  // or, with K0 (nu x ndx), under u_k + K0 (x_k ⊖ x0): a stabilising
+  // initial guess for a robot that cannot stand on constant torques.
+  Status reset(const double* x0, double t0, const double* u, const double* K0 = nullptr);
+  Status resetWithControls(const double* x0, double t0, const double* U, const double* K0 = nullptr);
   // Warm start: the horizon now starts at t0 from x0 (see the header note).
   Status shift(const double* x0, double t0);
   // One iteration. An Error only for MuJoCo errors; a rejected step is a

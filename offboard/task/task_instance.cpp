@@ -24,6 +24,19 @@ Expected<TaskInstance> makeTaskInstance(TaskSpec spec) {
   if (!t) return t.error();
   ti.task = std::move(t.value());
   ti.u_hold.assign(static_cast<std::size_t>(ti.controls.nu()), 0.0);
+  if (spec.model.actuation == "torque") {
+    const int nu = ti.controls.nu(), ndx = 2 * m->nv + m->na;
+    ti.K0.assign(static_cast<std::size_t>(nu * ndx), 0.0);
+    for (int i = 0; i < nu; ++i) {
+      const int a = ti.controls.actuator[static_cast<std::size_t>(i)];
+      const int j = m->actuator_trnid[2 * a];
+      const int dof = m->jnt_dofadr[j];
+      const int hal_j = dof - hal::kJointV0;  // the loader checked dof = 6 + HAL index
+      const auto& g = ti.planning.gains.joint[static_cast<std::size_t>(hal_j)];
+      ti.K0[static_cast<std::size_t>(i * ndx + dof)] = -0.2 * g.k1;
+      ti.K0[static_cast<std::size_t>(i * ndx + m->nv + dof)] = -0.2 * g.k2;
+    }
+  }
   ti.spec = std::move(spec);
   return ti;
 }

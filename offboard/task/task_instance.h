@@ -26,6 +26,11 @@ struct TaskInstance {
   std::unique_ptr<Task> task;
   std::vector<double> u_hold;  // the solver's controls that hold the start state
   double hold_residual = 0;    // base wrench no actuator can produce at that state (N, Nm)
+  // Torque-driven tasks: a joint PD at 20 % of the servo gains (nu x ndx,
+  // u = u_hold + K0 (x ⊖ x0)), the initial guess that keeps the robot
+  // standing at 20 ms (offboard/model's tests); empty when position-driven.
+  std::vector<double> K0;
+  const double* initialGains() const noexcept { return K0.empty() ? nullptr : K0.data(); }
 };
 
 Expected<TaskInstance> loadTaskInstance(const std::string& task_file);

@@ -25,3 +25,9 @@ hrp2_add_gtest(task_test
 foreach(_t solver_core_test solver_terms_test solver_toy_test solver_alloc_test task_test)
   hrp2_solver_arch(${_t})
 endforeach()
+hrp2_add_gtest(hrp2_solver_test
+  SOURCES hrp2_solver_test.cpp
+  LIBS hrp2_task hrp2_solver hrp2_cost hrp2_policy
+  LABEL solver
+  TIMEOUT 300)
+hrp2_solver_arch(hrp2_solver_test)
