@@ -1,0 +1,213 @@
+// offboard/mpc/mpc_loop.cpp — measurement -> prediction -> iteration -> policy.
+#include "offboard/mpc/mpc_loop.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+
+#include "offboard/mpc/policy_export.h"
+#include "offboard/solver/mujoco_support.h"
+#include "offboard/solver/state_space.h"
+#include "offboard/task/planning_model.h"
+
+namespace hrp2::mpc {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+void accumulate(CycleReport& r, const solver::IterationStats& it) {
+  ++r.iterations;
+  r.accepted += it.accepted ? 1 : 0;
+  r.alpha = it.alpha;
+  r.lambda = it.lambda;
+  r.derivatives_ms += it.derivatives_ms;
+  r.backward_ms += it.backward_ms;
+  r.linesearch_ms += it.linesearch_ms;
+}
+
+}  // namespace
+
+MpcLoop::MpcLoop(task::TaskInstance& ti, const MpcConfig& c)
+    : ti_(ti),
+      cfg_(c),
+      lag_(c.lag_s, c.estimate_lag),
+      kind_(ti.spec.model.actuation == "position" ? policy::ControlKind::kPosition : policy::ControlKind::kTorque) {}
+
+Expected<std::unique_ptr<MpcLoop>> MpcLoop::create(task::TaskInstance& ti, const MpcConfig& config) {
+  if (config.iterations < 1 || config.first_iterations < 1) return makeError("mpc: iterations must be at least 1");
+  if (config.lag_s < 0 || config.lag_s > 1.0) return makeError("mpc: the expected lag must be in [0, 1] s");
+  std::unique_ptr<MpcLoop> p(new MpcLoop(ti, config));
+  const mjModel* m = ti.planning.model.get();
+  p->actuated_.assign(static_cast<std::size_t>(ti.controls.nu()), 0);
+  if (Status st = checkPolicyLayout(m, ti.controls, p->actuated_.data()); !st) return st.error();
+  solver::IlqrSettings s = config.solver;
+  if (s.knots <= 0 || s.knots == solver::IlqrSettings{}.knots) s.knots = ti.spec.knots;
+  if (s.knots + 1 > policy::kMaxKnots) return makeError("mpc: horizon longer than a policy holds");
+  if (std::abs(m->opt.timestep - ti.spec.dt) > 1e-12) return makeError("mpc: the planning timestep is not the knot spacing");
+  p->cfg_.solver = s;
+  auto solver = solver::Ilqr::create(m, ti.controls, *ti.task, s);
+  if (!solver) return solver.error();
+  p->solver_ = std::move(solver.value());
+  // The robot executes every policy through its joint position servos:
+  // predict on the position-servo copy of the planning model.
+  model::ModelPtr servo;
+  const mjModel* servo_model = m;
+  if (ti.spec.model.actuation != "position") {
+    task::ModelSpec ms = ti.spec.model;
+    ms.actuation = "position";
+    auto hm = task::loadPlanningModel(ms, ti.spec.dt);
+    if (!hm) return hm.error();
+    servo = std::move(hm->model);
+    servo_model = servo.get();
+  }
+  auto pred = StatePredictor::create(servo_model, config.predict_step_s);
+  if (!pred) return pred.error();
+  // Servo gains of the controls (torque plans sent as servo targets).
+  for (int c = 0; c < ti.controls.nu(); ++c) {
+    const auto& g = ti.planning.gains.joint[static_cast<std::size_t>(p->actuated_[static_cast<std::size_t>(c)])];
+    p->k1_.push_back(g.k1);
+    p->k2_.push_back(g.k2);
+  }
+  p->predictor_ = std::move(pred.value());
+  auto d = model::makeData(m);
+  if (!d) return d.error();
+  p->d_ = std::move(d.value());
+  p->x_.assign(static_cast<std::size_t>(m->nq + m->nv), 0.0);
+  p->x_pred_ = p->x_;
+  p->term_cost_.assign(static_cast<std::size_t>(ti.task->numTerms()), 0.0);
+  return p;
+}
+
+void MpcLoop::applyTargets(policy::TargetSource* targets) {
+  if (targets == nullptr) return;
+  policy::TargetMsg t;
+  while (targets->poll(t)) {
+    for (int i = 0; i < std::min(t.n, policy::kMaxTargets); ++i) {
+      const auto& e = t.targets[static_cast<std::size_t>(i)];
+      const std::string_view name(e.name.data(), strnlen(e.name.data(), e.name.size()));
+      Status st = ti_.task->setTarget(name, e.pos);
+      if (st) {
+        ++report_.targets_applied;
+      } else {
+        report_.error = st.error().message;  // shown, the cycle still runs
+      }
+    }
+  }
+}
+
+const CycleReport& MpcLoop::cycle(const policy::RobotStateMsg& msg, policy::TargetSource* targets) {
+  const auto t_start = Clock::now();
+  const std::uint64_t n = report_.cycle + 1;
+  const std::uint64_t applied = report_.targets_applied;
+  report_ = CycleReport{};
+  report_.cycle = n;
+  report_.targets_applied = applied;
+  report_.term_cost = term_cost_.data();
+  const mjModel* m = ti_.planning.model.get();
+  auto fail = [&](const std::string& what) -> const CycleReport& {
+    report_.error = what;
+    report_.cycle_ms = msSince(t_start);
+    return report_;
+  };
+
+  // The measurement, in the model's layout (the policy layout; checked).
+  std::copy(msg.q.begin(), msg.q.end(), x_.begin());
+  std::copy(msg.v.begin(), msg.v.end(), x_.begin() + m->nq);
+  if (!started_) t0_ns_ = msg.stamp_ns;
+  report_.task_time = static_cast<double>(msg.stamp_ns - t0_ns_) * 1e-9;
+  if (lag_.observe(msg)) report_.lag_sample_s = lag_.lastSample();
+  report_.tau_s = lag_.tau();
+  const auto lag_ns = static_cast<std::int64_t>(std::llround(report_.tau_s * 1e9));
+  report_.t_measured_ns = msg.stamp_ns;
+  report_.t_apply_ns = msg.stamp_ns + lag_ns;
+  const double t_apply = static_cast<double>(report_.t_apply_ns - t0_ns_) * 1e-9;
+
+  if (!started_) {
+    if (Status st = task::startTaskInstance(ti_, x_.data(), 0.0); !st) return fail(st.error().message);
+    applyTargets(targets);
+  } else {
+    applyTargets(targets);
+    solver::setState(m, d_.get(), x_.data());
+    Status st = mj::guarded("phase conditions", [&] {
+      mj_fwdPosition(m, d_.get());
+      mj_fwdVelocity(m, d_.get());
+    });
+    if (!st) return fail(st.error().message);
+    ti_.task->update(m, d_.get(), report_.task_time);
+  }
+  report_.phase = ti_.task->phase();
+  report_.phase_name = ti_.task->phaseDef(report_.phase).name.c_str();
+
+  // Prediction over τ̄ with the previous policy.
+  const auto t_pred = Clock::now();
+  x_pred_ = x_;
+  if (have_policy_) {
+    if (Status st = predictor_->predict(&policy_, msg.stamp_ns, lag_ns, x_pred_.data()); !st) {
+      x_pred_ = x_;  // fall back to the measurement
+      report_.error = st.error().message;
+    }
+  }
+  report_.predict_ms = msSince(t_pred);
+
+  // Warm start (or a fresh problem), then the iterations.
+  const auto t_solve = Clock::now();
+  Status ws = Status::Ok();
+  if (started_) {
+    ws = solver_->shift(x_pred_.data(), t_apply);
+    report_.warm = static_cast<bool>(ws);
+  }
+  if (!started_ || !ws) {
+    ws = solver_->reset(x_pred_.data(), t_apply, ti_.u_hold.data(), ti_.initialGains());
+    if (!ws) return fail(ws.error().message);
+  }
+  report_.shift_ms = msSince(t_solve);
+  const int iters = started_ ? cfg_.iterations : cfg_.first_iterations;
+  for (int i = 0; i < iters; ++i) {
+    auto it = solver_->iterate();
+    if (!it) return fail(it.error().message);
+    accumulate(report_, *it);
+  }
+  report_.solve_ms = msSince(t_solve);
+  started_ = true;
+
+  const solver::Trajectory& tr = solver_->nominal();
+  report_.cost = tr.total;
+  std::copy(tr.term_cost.begin(), tr.term_cost.end(), term_cost_.begin());
+  exportPolicy(*solver_, actuated_.data(), kind_, report_.t_measured_ns, report_.t_apply_ns, ++seq_, policy_);
+  if (kind_ == policy::ControlKind::kTorque && cfg_.torque_output == TorqueOutput::kServoTargets)
+    convertToServoTargets(k1_.data(), k2_.data(), policy_);
+  policy_.stats.cost = tr.total;
+  policy_.stats.solve_ms = report_.solve_ms;
+  policy_.stats.derivatives_ms = report_.derivatives_ms;
+  policy_.stats.backward_ms = report_.backward_ms;
+  policy_.stats.linesearch_ms = report_.linesearch_ms;
+  policy_.stats.iterations = report_.iterations;
+  policy_.stats.regularization = solver_->lambda();
+  have_policy_ = true;
+  report_.seq = seq_;
+  report_.cycle_ms = msSince(t_start);
+  return report_;
+}
+
+Status MpcLoop::run(policy::StateSource& states, policy::PolicySink& sink, policy::TargetSource* targets,
+                    const std::atomic<bool>& stop, CycleObserver* observer) {
+  std::uint64_t last_seq = 0;
+  policy::RobotStateMsg msg;
+  auto last_state = Clock::now();
+  while (!stop.load(std::memory_order_relaxed)) {
+    if (!states.waitNewer(last_seq, msg, 100'000'000)) {
+      if (std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - last_state).count() > cfg_.state_timeout_ns)
+        return makeError("mpc: no robot state for " + std::to_string(cfg_.state_timeout_ns / 1'000'000) + " ms");
+      continue;
+    }
+    last_state = Clock::now();
+    last_seq = msg.seq;
+    const CycleReport& r = cycle(msg, targets);
+    if (r.seq != 0) sink.send(policy_);
+    if (observer != nullptr) observer->onCycle(r, *this);
+  }
+  return {};
+}
+
+}  // namespace hrp2::mpc

@@ -1,0 +1,39 @@
+// offboard/mpc/policy_export.h — the solver's solution as a policy::Policy.
+//
+// Owns the step from the solver's nominal trajectory and gains to the
+// message the runtime executes: N + 1 knots (x_0..x_N, the whole horizon;
+// the last knot repeats u_{N-1} and K_{N-1}), knot times on the robot
+// clock from t_apply, q* / v* in the HAL layout (the model loader checked
+// that qpos 7 + i and dof 6 + i are HAL joint i), u* and K (nu x 72, the
+// tangent space of policy/state_difference.h, identical to the solver's),
+// the controls' HAL joint indices and kind (position or torque).
+#pragma once
+
+#include <cstdint>
+
+#include "offboard/solver/ilqr.h"
+#include "policy/policy.h"
+#include "rt/error.h"
+
+namespace hrp2::mpc {
+
+// Checks once that the solver's model has the policy layout and every
+// control drives one HAL joint; fills `actuated`.
+Status checkPolicyLayout(const mjModel* m, const solver::ControlMap& controls, std::int32_t* actuated);
+
+// A torque-driven solution as servo targets for the robot's joint position
+// servos mu = K1 (q_cmd - q) - K2 q̇ (per control: k1, k2): the targets that
+// make the servo produce the planned torque u* + K (x ⊖ x*),
+//   u_pos = q* + (u* + K2 v*) / K1,   K_pos = S_q + (K + K2 S_v) / K1
+// (S_q, S_v: the control's joint position and velocity rows of dx). The
+// runtime executes it as any position policy (feedback mode), so the
+// servo's gravity sag is compensated instead of integrating from cycle to
+// cycle, as it does when only x* is sent. In place; kind becomes position.
+void convertToServoTargets(const double* k1, const double* k2, policy::Policy& p);
+
+// Fills `out` (allocation-free within Policy's reserved capacity).
+// t_knot0_ns: robot-clock time of the solver's knot 0 (= t_apply).
+void exportPolicy(const solver::Ilqr& solver, const std::int32_t* actuated, policy::ControlKind kind,
+                  std::int64_t t_measured_ns, std::int64_t t_knot0_ns, std::uint64_t seq, policy::Policy& out);
+
+}  // namespace hrp2::mpc
