@@ -39,8 +39,7 @@ Expected<std::unique_ptr<MpcLoop>> MpcLoop::create(task::TaskInstance& ti, const
   if (config.lag_s < 0 || config.lag_s > 1.0) return makeError("mpc: the expected lag must be in [0, 1] s");
   std::unique_ptr<MpcLoop> p(new MpcLoop(ti, config));
   const mjModel* m = ti.planning.model.get();
-  p->actuated_.assign(static_cast<std::size_t>(ti.controls.nu()), 0);
-  if (Status st = checkPolicyLayout(m, ti.controls, p->actuated_.data()); !st) return st.error();
+  if (Status st = checkPolicyLayout(m); !st) return st.error();
   solver::IlqrSettings s = config.solver;
   if (s.knots <= 0 || s.knots == solver::IlqrSettings{}.knots) s.knots = ti.spec.knots;
   if (s.knots + 1 > policy::kMaxKnots) return makeError("mpc: horizon longer than a policy holds");
@@ -63,9 +62,8 @@ Expected<std::unique_ptr<MpcLoop>> MpcLoop::create(task::TaskInstance& ti, const
   }
   auto pred = StatePredictor::create(servo_model, config.predict_step_s);
   if (!pred) return pred.error();
-  // Servo gains of the controls (torque plans sent as servo targets).
-  for (int c = 0; c < ti.controls.nu(); ++c) {
-    const auto& g = ti.planning.gains.joint[static_cast<std::size_t>(p->actuated_[static_cast<std::size_t>(c)])];
+  // Servo gains of every joint (torque plans sent as servo targets).
+  for (const auto& g : ti.planning.gains.joint) {
     p->k1_.push_back(g.k1);
     p->k2_.push_back(g.k2);
   }
@@ -125,6 +123,7 @@ const CycleReport& MpcLoop::cycle(const policy::RobotStateMsg& msg, policy::Targ
 
   if (!started_) {
     if (Status st = task::startTaskInstance(ti_, x_.data(), 0.0); !st) return fail(st.error().message);
+    solver_->setHold(ti_.controls.hold.data());  // the held actuators hold the measured start state
     applyTargets(targets);
   } else {
     applyTargets(targets);
@@ -174,7 +173,7 @@ const CycleReport& MpcLoop::cycle(const policy::RobotStateMsg& msg, policy::Targ
   const solver::Trajectory& tr = solver_->nominal();
   report_.cost = tr.total;
   std::copy(tr.term_cost.begin(), tr.term_cost.end(), term_cost_.begin());
-  exportPolicy(*solver_, actuated_.data(), kind_, report_.t_measured_ns, report_.t_apply_ns, ++seq_, policy_);
+  exportPolicy(*solver_, kind_, report_.t_measured_ns, report_.t_apply_ns, ++seq_, policy_);
   if (kind_ == policy::ControlKind::kTorque && cfg_.torque_output == TorqueOutput::kServoTargets)
     convertToServoTargets(k1_.data(), k2_.data(), policy_);
   policy_.stats.cost = tr.total;

@@ -111,8 +111,7 @@ class MpcLoop {
   std::unique_ptr<StatePredictor> predictor_;
   LagEstimator lag_;
   policy::ControlKind kind_;
-  std::vector<std::int32_t> actuated_;
-  std::vector<double> k1_, k2_;  // servo gains of the controls
+  std::vector<double> k1_, k2_;  // servo gains of the 30 joints
   std::vector<double> x_, x_pred_, term_cost_;
   model::DataPtr d_;  // the measured state's kinematics (phase conditions)
   policy::Policy policy_;

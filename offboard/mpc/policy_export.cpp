@@ -7,33 +7,31 @@
 
 namespace hrp2::mpc {
 
-Status checkPolicyLayout(const mjModel* m, const solver::ControlMap& controls, std::int32_t* actuated) {
+Status checkPolicyLayout(const mjModel* m) {
   if (m->nq != policy::kNq || m->nv != policy::kNv || m->na != 0)
     return makeError("solver model has nq " + std::to_string(m->nq) + ", nv " + std::to_string(m->nv) +
                      "; the policy needs the HRP-2 layout (37, 36)");
-  if (controls.nu() > policy::kMaxControls) return makeError("more controls than a policy holds");
-  for (int c = 0; c < controls.nu(); ++c) {
-    const int a = controls.actuator[static_cast<std::size_t>(c)];
-    if (m->actuator_trntype[a] != mjTRN_JOINT) return makeError("control " + std::to_string(c) + " is not a joint actuator");
-    const int dof = m->jnt_dofadr[m->actuator_trnid[2 * a]];
-    const int j = dof - hal::kJointV0;
-    if (j < 0 || j >= hal::kNumJoints) return makeError("control " + std::to_string(c) + " drives no HAL joint");
-    actuated[c] = j;
+  if (m->nu != policy::kMaxControls) return makeError("the policy needs one actuator per HRP-2 joint");
+  for (int a = 0; a < m->nu; ++a) {
+    if (m->actuator_trntype[a] != mjTRN_JOINT || m->jnt_dofadr[m->actuator_trnid[2 * a]] != hal::kJointV0 + a)
+      return makeError("actuator " + std::to_string(a) + " does not drive HAL joint " + std::to_string(a));
   }
   return {};
 }
 
-void exportPolicy(const solver::Ilqr& s, const std::int32_t* actuated, policy::ControlKind kind,
-                  std::int64_t t_measured_ns, std::int64_t t_knot0_ns, std::uint64_t seq, policy::Policy& out) {
+void exportPolicy(const solver::Ilqr& s, policy::ControlKind kind, std::int64_t t_measured_ns,
+                  std::int64_t t_knot0_ns, std::uint64_t seq, policy::Policy& out) {
   const solver::Trajectory& tr = s.nominal();
-  const int N = tr.knots, nu = s.nu(), nq = policy::kNq, nv = policy::kNv, ndx = policy::kNdx;
+  const solver::ControlMap& cm = s.controls();
+  const int N = tr.knots, ns = s.nu(), nu = policy::kMaxControls, nq = policy::kNq, nv = policy::kNv;
+  const int ndx = policy::kNdx;
   const int knots = std::min(N + 1, policy::kMaxKnots);
   out.resize(knots, nu);
   out.seq = seq;
   out.kind = kind;
   out.t_measured_ns = t_measured_ns;
   out.t_apply_ns = t_knot0_ns;
-  std::copy(actuated, actuated + nu, out.actuated.begin());
+  for (int a = 0; a < nu; ++a) out.actuated[static_cast<std::size_t>(a)] = a;  // actuator a on HAL joint a (checked)
   const auto dt_ns = static_cast<std::int64_t>(std::llround(tr.dt * 1e9));
   for (int k = 0; k < knots; ++k) {
     out.knot_ns[static_cast<std::size_t>(k)] = t_knot0_ns + k * dt_ns;
@@ -41,8 +39,13 @@ void exportPolicy(const solver::Ilqr& s, const std::int32_t* actuated, policy::C
     std::copy(x, x + nq, out.qAt(k));
     std::copy(x + nq, x + nq + nv, out.vAt(k));
     const int ku = std::min(k, N - 1);
-    std::copy(tr.uAt(ku), tr.uAt(ku) + nu, out.uAt(k));
-    std::copy(s.gain(ku), s.gain(ku) + static_cast<std::ptrdiff_t>(nu) * ndx, out.KAt(k));
+    cm.apply(tr.uAt(ku), out.uAt(k));  // held actuators at their hold value
+    double* K = out.KAt(k);
+    std::fill(K, K + static_cast<std::ptrdiff_t>(nu) * ndx, 0.0);
+    const double* Ks = s.gain(ku);
+    for (int c = 0; c < ns; ++c)
+      std::copy(Ks + static_cast<std::ptrdiff_t>(c) * ndx, Ks + static_cast<std::ptrdiff_t>(c + 1) * ndx,
+                K + static_cast<std::ptrdiff_t>(cm.actuator[static_cast<std::size_t>(c)]) * ndx);
   }
 }
 

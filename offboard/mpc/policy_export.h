@@ -6,7 +6,11 @@
 // clock from t_apply, q* / v* in the HAL layout (the model loader checked
 // that qpos 7 + i and dof 6 + i are HAL joint i), u* and K (nu x 72, the
 // tangent space of policy/state_difference.h, identical to the solver's),
-// the controls' HAL joint indices and kind (position or torque).
+// the controls' HAL joint indices and kind (position or torque). Every
+// actuator of the model is a control of the policy: the ones the solver
+// does not optimise carry their hold value (what the planning model
+// applied) with zero gains, so the runtime commands what was planned
+// instead of q* for them.
 #pragma once
 
 #include <cstdint>
@@ -17,9 +21,9 @@
 
 namespace hrp2::mpc {
 
-// Checks once that the solver's model has the policy layout and every
-// control drives one HAL joint; fills `actuated`.
-Status checkPolicyLayout(const mjModel* m, const solver::ControlMap& controls, std::int32_t* actuated);
+// Checks once that the solver's model has the policy layout (actuator a on
+// HAL joint a, all 30 present).
+Status checkPolicyLayout(const mjModel* m);
 
 // A torque-driven solution as servo targets for the robot's joint position
 // servos mu = K1 (q_cmd - q) - K2 q̇ (per control: k1, k2): the targets that
@@ -33,7 +37,7 @@ void convertToServoTargets(const double* k1, const double* k2, policy::Policy& p
 
 // Fills `out` (allocation-free within Policy's reserved capacity).
 // t_knot0_ns: robot-clock time of the solver's knot 0 (= t_apply).
-void exportPolicy(const solver::Ilqr& solver, const std::int32_t* actuated, policy::ControlKind kind,
-                  std::int64_t t_measured_ns, std::int64_t t_knot0_ns, std::uint64_t seq, policy::Policy& out);
+void exportPolicy(const solver::Ilqr& solver, policy::ControlKind kind, std::int64_t t_measured_ns,
+                  std::int64_t t_knot0_ns, std::uint64_t seq, policy::Policy& out);
 
 }  // namespace hrp2::mpc

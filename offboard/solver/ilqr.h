@@ -20,6 +20,7 @@
 // allocate. One Ilqr is used by one thread at a time.
 #pragma once
 
+#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -81,6 +82,9 @@ class Ilqr {
   // initial guess for a robot that cannot stand on constant torques.
   Status reset(const double* x0, double t0, const double* u, const double* K0 = nullptr);
   Status resetWithControls(const double* x0, double t0, const double* U, const double* K0 = nullptr);
+  // The ctrl of the actuators that are not controls (m->nu values; e.g. the
+  // holding controls of the start state, known only once it is measured).
+  void setHold(const double* hold) noexcept { std::copy(hold, hold + m_->nu, controls_.hold.begin()); }
   // Warm start: the horizon now starts at t0 from x0 (see the header note).
   Status shift(const double* x0, double t0);
   // One iteration. An Error only for MuJoCo errors; a rejected step is a

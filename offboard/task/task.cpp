@@ -34,6 +34,7 @@ void Task::schedule() noexcept {
 
 int Task::phaseAt(double t) const noexcept {
   int p = phase_;
+  if (!spec_.phase_lookahead) return p;
   while (p + 1 < numPhases() && t >= starts_[static_cast<std::size_t>(p + 1)]) ++p;
   return p;
 }

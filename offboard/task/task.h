@@ -3,11 +3,13 @@
 // Owns what the solver minimises over time (the solver's Objective): one
 // CostFunction (the terms of the task file) and, per phase, its parameters
 // (weights and targets; the paper's multi-contact task is four phases that
-// only move the hand targets). A knot's cost uses the phase active at the
-// knot's time: phases that end after a fixed duration switch inside the
-// horizon; a phase that ends on a condition (a term's residual below a
-// threshold on the measured state) lasts to the end of the horizon until
-// update() sees the condition hold. Operators move targets at run time with
+// only move the hand targets). Phases end after a duration or when a
+// condition holds (a term's residual below a threshold on the measured
+// state), seen by update(). By default the whole horizon uses the current
+// phase, so a change applies when the phase begins; with the task's
+// phase_lookahead, knots beyond a duration-limited phase's end already use
+// the next one (on one iteration per cycle, a target jumping at the end of
+// the horizon, weighted by the terminal scale, made the motion violent). Operators move targets at run time with
 // setTarget() (the paper's 3D mouse): the new target replaces that target
 // in the current and every later phase. update() and setTarget() are for
 // the MPC thread, between solver iterations; cost() and derivatives() are

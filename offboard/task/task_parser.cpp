@@ -321,7 +321,7 @@ Expected<TaskSpec> parseRoot(const Reader& r, const YAML::Node& root) {
   t.file = r.file();
   if (!root.IsMap()) return r.err(root, "", "a task file is a mapping (task, model, horizon, terms, phases)");
   if (Status s = r.checkKeys(root, "",
-                             {"task", "description", "model", "controls", "horizon", "terminal_scale", "terms", "phases"});
+                             {"task", "description", "model", "controls", "horizon", "terminal_scale", "phase_lookahead", "terms", "phases"});
       !s)
     return s.error();
   if (!root["task"]) return r.err(root, "task", "missing (the task's name)");
@@ -348,6 +348,11 @@ Expected<TaskSpec> parseRoot(const Reader& r, const YAML::Node& root) {
   }
   if (root["terminal_scale"]) {
     if (Status s = r.nonNegative(root["terminal_scale"], "terminal_scale", t.terminal_scale); !s) return s.error();
+  }
+  if (const auto la = root["phase_lookahead"]) {
+    if (!la.IsScalar() || (la.Scalar() != "true" && la.Scalar() != "false"))
+      return r.err(la, "phase_lookahead", "expected true or false");
+    t.phase_lookahead = la.Scalar() == "true";
   }
   const auto terms = root["terms"];
   if (!terms) return r.err(root, "terms", "missing (the cost terms)");

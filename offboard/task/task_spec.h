@@ -92,6 +92,10 @@ struct TaskSpec {
   int knots = 25;
   double dt = 0.02;
   double terminal_scale = 1.0;
+  // false (default): a phase change applies to the whole horizon when the
+  // phase begins (the paper's sequence of cost functions); true: knots
+  // beyond a duration-limited phase's end already use the next phase.
+  bool phase_lookahead = false;
   std::vector<TermSpec> terms;
   std::vector<PhaseSpec> phases;  // empty: one phase with the terms' own weights and targets
 };

@@ -21,6 +21,7 @@ model: {actuation: torque}
 controls: {exclude: [waist]}
 horizon: {knots: 10, dt: 0.02}
 terminal_scale: 2
+phase_lookahead: true
 terms:
   - name: hand
     type: site_position

@@ -21,7 +21,7 @@ terms:
   - name: right_hand
     type: site_position
     site: right_hand
-    target: [0.40, -0.32, 0.80]
+    target: [0.35, -0.32, 0.90]
     weight: 100
     norm: {type: smooth_l2, p: 0.05}
   - name: left_hand
@@ -37,12 +37,12 @@ terms:
   - {name: joint_torque, type: control, reference: holding, weight: 0.0001}
   - {name: posture, type: posture, reference: initial, weight: 0.5}
 phases:
-  - name: over_the_table
+  - name: over_the_table         # high first: the hand starts below the top, in front of its edge
     duration: 1.5
-    targets: {right_hand: [0.40, -0.32, 0.80]}
+    targets: {right_hand: [0.35, -0.32, 0.90]}
   - name: lean_on_table          # the target is under the top: the hand presses on it
     duration: 1.5
-    targets: {right_hand: [0.42, -0.32, 0.64]}
+    targets: {right_hand: [0.45, -0.32, 0.71]}
   - name: reach_ball
     duration: 1.5
     targets: {left_hand: [0.30, 0.25, 0.85]}
