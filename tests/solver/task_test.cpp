@@ -21,7 +21,6 @@ model: {actuation: torque}
 controls: {exclude: [waist]}
 horizon: {knots: 10, dt: 0.02}
 terminal_scale: 2
-phase_lookahead: true
 terms:
   - name: hand
     type: site_position
@@ -38,6 +37,7 @@ phases:
   - {name: first, duration: 0.1, targets: {hand: [0.3, -0.2, 1.0]}}
   - {name: second, until: {term: hand, below: 0.05}, weights: {torso: 0}}
   - {name: last, targets: {hand: [0.1, -0.2, 1.3]}}
+phase_lookahead: true
 )";
 
 std::string replaced(std::string s, const std::string& from, const std::string& to) {
