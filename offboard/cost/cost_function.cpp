@@ -50,9 +50,9 @@ std::vector<TermParams> CostFunction::initialParams(const mjModel* m, mjData* d)
   return p;
 }
 
-double CostFunction::value(const mjModel* m, mjData* d, const double* u, bool terminal, const TermParams* params,
-                           double terminal_scale, double* term_costs, CostWorkspace& ws) const {
-  const TermContext c{m, d, u, ws.scratch.data()};
+double CostFunction::value(const mjModel* m, mjData* d, const double* u, bool terminal, double time,
+                           const TermParams* params, double terminal_scale, double* term_costs, CostWorkspace& ws) const {
+  const TermContext c{m, d, u, ws.scratch.data(), time};
   double total = 0;
   for (std::size_t i = 0; i < terms_.size(); ++i) {
     const Term& t = *terms_[i];
@@ -67,10 +67,10 @@ double CostFunction::value(const mjModel* m, mjData* d, const double* u, bool te
   return total;
 }
 
-double CostFunction::derivatives(const mjModel* m, mjData* d, const double* u, bool terminal,
+double CostFunction::derivatives(const mjModel* m, mjData* d, const double* u, bool terminal, double time,
                                  const TermParams* params, double terminal_scale, const solver::CostDerivatives& out,
                                  CostWorkspace& ws) const {
-  const TermContext c{m, d, u, ws.scratch.data()};
+  const TermContext c{m, d, u, ws.scratch.data(), time};
   const int nz = terminal ? ndx_ : nz_;
   MapV gz(ws.gz.data(), nz_);
   MapM Hz(ws.Hz.data(), nz_, nz_);
@@ -114,12 +114,12 @@ double CostFunction::derivatives(const mjModel* m, mjData* d, const double* u, b
 
 double CostObjective::cost(const mjModel* m, mjData* d, const double* u, const solver::KnotInfo& k,
                            double* term_costs, solver::ObjectiveWorkspace& ws) const {
-  return f_.value(m, d, u, k.terminal, params_.data(), terminal_scale_, term_costs, static_cast<CostWorkspace&>(ws));
+  return f_.value(m, d, u, k.terminal, k.time, params_.data(), terminal_scale_, term_costs, static_cast<CostWorkspace&>(ws));
 }
 
 double CostObjective::derivatives(const mjModel* m, mjData* d, const double* u, const solver::KnotInfo& k,
                                   const solver::CostDerivatives& out, solver::ObjectiveWorkspace& ws) const {
-  return f_.derivatives(m, d, u, k.terminal, params_.data(), terminal_scale_, out, static_cast<CostWorkspace&>(ws));
+  return f_.derivatives(m, d, u, k.terminal, k.time, params_.data(), terminal_scale_, out, static_cast<CostWorkspace&>(ws));
 }
 
 }  // namespace hrp2::cost

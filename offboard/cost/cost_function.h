@@ -43,9 +43,10 @@ class CostFunction {
   // Default parameters: weight 0, target 0; then captureInitial() on each term.
   std::vector<TermParams> initialParams(const mjModel* m, mjData* d) const;
 
-  double value(const mjModel* m, mjData* d, const double* u, bool terminal, const TermParams* params,
+  // t: the knot's time (rate-limited targets).
+  double value(const mjModel* m, mjData* d, const double* u, bool terminal, double t, const TermParams* params,
                double terminal_scale, double* term_costs, CostWorkspace& ws) const;
-  double derivatives(const mjModel* m, mjData* d, const double* u, bool terminal, const TermParams* params,
+  double derivatives(const mjModel* m, mjData* d, const double* u, bool terminal, double t, const TermParams* params,
                      double terminal_scale, const solver::CostDerivatives& out, CostWorkspace& ws) const;
 
  private:

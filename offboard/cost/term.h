@@ -12,7 +12,9 @@
 // scratch.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -24,8 +26,16 @@ namespace hrp2::cost {
 
 struct TermParams {
   double weight = 0;
-  std::array<double, 3> target{};  // used by terms with hasTarget()
+  std::array<double, 3> target{};  // used by terms with hasTarget(): the goal
+  // A rate-limited target (speed > 0): the reference starts at `from` at
+  // time t_from and moves straight to `target` at `speed` (m/s).
+  std::array<double, 3> from{};
+  double t_from = 0;
+  double speed = 0;
   std::vector<double> ref;         // a term's own reference (initial placement, posture), sized at set-up
+
+  // The target in force at time t.
+  std::array<double, 3> targetAt(double t) const noexcept;
 };
 
 struct TermContext {
@@ -33,8 +43,19 @@ struct TermContext {
   mjData* d = nullptr;        // position and velocity stages computed
   const double* u = nullptr;  // the solver's controls (null at the terminal knot)
   double* scratch = nullptr;  // kScratchPerNv * nv doubles
+  double time = 0;            // the knot's time (task clock, s)
   static constexpr int kScratchPerNv = 12;
 };
+
+inline std::array<double, 3> TermParams::targetAt(double t) const noexcept {
+  if (speed <= 0) return target;
+  const double d[3] = {target[0] - from[0], target[1] - from[1], target[2] - from[2]};
+  const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  const double go = std::max(0.0, speed * (t - t_from));
+  if (len <= go || len == 0) return target;
+  const double f = go / len;
+  return {from[0] + f * d[0], from[1] + f * d[1], from[2] + f * d[2]};
+}
 
 class Term {
  public:

@@ -69,6 +69,7 @@ int main(int argc, char** argv) {
   double lag = 0.04, plant_lag = -1, duration = 5.0;
   bool estimate_lag = false;
   int iterations = 1, first_iterations = 10, threads = 0, skip = 1, knots = 0;
+  double reg_floor = 0.01;
   app.add_option("--task", task_arg, "task file, or the name of a shipped task (" HRP2_TASK_DIR ")")->capture_default_str();
   app.add_option("--actuation", actuation, "override the task's model: position | torque")
       ->check(CLI::IsMember({"position", "torque"}));
@@ -81,6 +82,8 @@ int main(int argc, char** argv) {
       ->capture_default_str()->check(CLI::Range(1, 1000));
   app.add_option("--threads", threads, "solver threads (0: one per hardware thread)")->capture_default_str()->check(CLI::Range(0, 256));
   app.add_option("--derivative-skip", skip, "finite differences every s-th knot")->capture_default_str()->check(CLI::Range(1, 10));
+  app.add_option("--reg-floor", reg_floor, "lower bound of the Quu regularisation (well-conditioned gains)")
+      ->capture_default_str()->check(CLI::Range(0.0, 1e6));
   app.add_option("--knots", knots, "horizon knots (0: the task's)")->capture_default_str()->check(CLI::Range(0, 63));
   app.add_option("--target", targets, "move a target: NAME=x,y,z or T:NAME=x,y,z (from task time T s); repeatable");
   app.add_option("--csv", csv_path, "write one row per cycle to this CSV file");
@@ -118,6 +121,7 @@ int main(int argc, char** argv) {
   cfg.first_iterations = first_iterations;
   cfg.solver.threads = threads;
   cfg.solver.derivative_skip = skip;
+  cfg.solver.regularization_floor = reg_floor;
   cfg.solver.knots = knots > 0 ? knots : ti->spec.knots;
   auto loop = mpc::MpcLoop::create(*ti, cfg);
   if (!loop) return fail(loop.error().message, 2);

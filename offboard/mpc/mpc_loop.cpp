@@ -50,16 +50,15 @@ Expected<std::unique_ptr<MpcLoop>> MpcLoop::create(task::TaskInstance& ti, const
   p->solver_ = std::move(solver.value());
   // The robot executes every policy through its joint position servos:
   // predict on the position-servo copy of the planning model.
-  model::ModelPtr servo;
-  const mjModel* servo_model = m;
-  if (ti.spec.model.actuation != "position") {
-    task::ModelSpec ms = ti.spec.model;
-    ms.actuation = "position";
-    auto hm = task::loadPlanningModel(ms, ti.spec.dt);
-    if (!hm) return hm.error();
-    servo = std::move(hm->model);
-    servo_model = servo.get();
-  }
+  // It keeps K2 inside the servo's force limit, as a real servo (and the
+  // simulated robot) does, so it integrates implicitly: 8 steps a cycle.
+  task::ModelSpec ms = ti.spec.model;
+  ms.actuation = "position";
+  ms.integrator = "implicit";
+  auto servo_hm = task::loadPlanningModel(ms, ti.spec.dt);
+  if (!servo_hm) return servo_hm.error();
+  model::ModelPtr servo = std::move(servo_hm->model);
+  const mjModel* servo_model = servo.get();
   auto pred = StatePredictor::create(servo_model, config.predict_step_s);
   if (!pred) return pred.error();
   // Servo gains of every joint (torque plans sent as servo targets).
@@ -67,6 +66,9 @@ Expected<std::unique_ptr<MpcLoop>> MpcLoop::create(task::TaskInstance& ti, const
     p->k1_.push_back(g.k1);
     p->k2_.push_back(g.k2);
   }
+  p->is_torque_.assign(static_cast<std::size_t>(m->nu), 0);
+  if (p->kind_ == policy::ControlKind::kTorque)
+    for (int a : ti.controls.actuator) p->is_torque_[static_cast<std::size_t>(a)] = 1;
   p->predictor_ = std::move(pred.value());
   auto d = model::makeData(m);
   if (!d) return d.error();
@@ -175,7 +177,7 @@ const CycleReport& MpcLoop::cycle(const policy::RobotStateMsg& msg, policy::Targ
   std::copy(tr.term_cost.begin(), tr.term_cost.end(), term_cost_.begin());
   exportPolicy(*solver_, kind_, report_.t_measured_ns, report_.t_apply_ns, ++seq_, policy_);
   if (kind_ == policy::ControlKind::kTorque && cfg_.torque_output == TorqueOutput::kServoTargets)
-    convertToServoTargets(k1_.data(), k2_.data(), policy_);
+    convertToServoTargets(k1_.data(), k2_.data(), is_torque_.data(), policy_);
   policy_.stats.cost = tr.total;
   policy_.stats.solve_ms = report_.solve_ms;
   policy_.stats.derivatives_ms = report_.derivatives_ms;

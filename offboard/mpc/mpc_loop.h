@@ -41,13 +41,22 @@ namespace hrp2::mpc {
 // accumulates from cycle to cycle on this model).
 enum class TorqueOutput { kServoTargets, kReference };
 
+// The solver settings MPC runs with: the Tassa schedule with a floor of
+// 0.01 under λ (well-conditioned gains for a robot that executes them;
+// 0.1 and above over-damp one iteration per cycle on the HRP-2).
+inline solver::IlqrSettings defaultSolverSettings() {
+  solver::IlqrSettings s;
+  s.regularization_floor = 0.01;
+  return s;
+}
+
 struct MpcConfig {
   TorqueOutput torque_output = TorqueOutput::kServoTargets;
   double lag_s = 0.04;          // τ̄, or its initial value when estimated
   bool estimate_lag = false;    // τ̄ from the robot's reported lags
   int iterations = 1;           // solver iterations per cycle
   int first_iterations = 10;    // on the first measurement (the robot holds until then)
-  solver::IlqrSettings solver;  // knots: the task's unless set (> 0)
+  solver::IlqrSettings solver = defaultSolverSettings();  // knots: the task's unless set (> 0)
   double predict_step_s = 0.005;
   std::int64_t state_timeout_ns = 1'000'000'000;  // run(): give up after this long without a state
 };
@@ -112,6 +121,7 @@ class MpcLoop {
   LagEstimator lag_;
   policy::ControlKind kind_;
   std::vector<double> k1_, k2_;  // servo gains of the 30 joints
+  std::vector<std::uint8_t> is_torque_;  // policy control a is a planned torque
   std::vector<double> x_, x_pred_, term_cost_;
   model::DataPtr d_;  // the measured state's kinematics (phase conditions)
   policy::Policy policy_;

@@ -49,7 +49,7 @@ void exportPolicy(const solver::Ilqr& s, policy::ControlKind kind, std::int64_t 
   }
 }
 
-void convertToServoTargets(const double* k1, const double* k2, policy::Policy& p) {
+void convertToServoTargets(const double* k1, const double* k2, const std::uint8_t* torque, policy::Policy& p) {
   const int nu = p.nu, ndx = policy::kNdx;
   for (int k = 0; k < p.n_knots; ++k) {
     const double* q = p.qAt(k);
@@ -57,9 +57,13 @@ void convertToServoTargets(const double* k1, const double* k2, policy::Policy& p
     double* u = p.uAt(k);
     double* K = p.KAt(k);
     for (int c = 0; c < nu; ++c) {
+      if (torque != nullptr && torque[c] == 0) continue;
       const int j = p.actuated[static_cast<std::size_t>(c)];
       const double inv = 1.0 / k1[c];
-      u[c] = q[hal::kJointQ0 + j] + (u[c] + k2[c] * v[hal::kJointV0 + j]) * inv;
+      // A servo cannot be sent beyond its joint's range (the runtime refuses
+      // such a policy); against a limit the planned torque is the limit's.
+      const auto& info = hal::joints()[static_cast<std::size_t>(j)];
+      u[c] = std::clamp(q[hal::kJointQ0 + j] + (u[c] + k2[c] * v[hal::kJointV0 + j]) * inv, info.lower_rad - 0.04, info.upper_rad + 0.04);
       double* row = K + static_cast<std::ptrdiff_t>(c) * ndx;
       for (int i = 0; i < ndx; ++i) row[i] *= inv;
       row[hal::kJointV0 + j] += 1.0;                          // S_q: dq of joint j

@@ -29,11 +29,14 @@ Status checkPolicyLayout(const mjModel* m);
 // servos mu = K1 (q_cmd - q) - K2 q̇ (per control: k1, k2): the targets that
 // make the servo produce the planned torque u* + K (x ⊖ x*),
 //   u_pos = q* + (u* + K2 v*) / K1,   K_pos = S_q + (K + K2 S_v) / K1
-// (S_q, S_v: the control's joint position and velocity rows of dx). The
+// (S_q, S_v: the control's joint position and velocity rows of dx), u_pos
+// clamped to the joint's range. The
 // runtime executes it as any position policy (feedback mode), so the
 // servo's gravity sag is compensated instead of integrating from cycle to
-// cycle, as it does when only x* is sent. In place; kind becomes position.
-void convertToServoTargets(const double* k1, const double* k2, policy::Policy& p);
+// cycle, as it does when only x* is sent. Controls whose `torque` flag is 0
+// (held joints the planning model already servos) are left as they are;
+// torque == nullptr converts all. In place; kind becomes position.
+void convertToServoTargets(const double* k1, const double* k2, const std::uint8_t* torque, policy::Policy& p);
 
 // Fills `out` (allocation-free within Policy's reserved capacity).
 // t_knot0_ns: robot-clock time of the solver's knot 0 (= t_apply).

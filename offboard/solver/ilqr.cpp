@@ -267,8 +267,8 @@ Expected<IterationStats> Ilqr::iterate() {
   bool ok = false;
   for (;;) {
     ++st.backward_attempts;
-    st.lambda = reg_.lambda();
-    ok = bp_.run(deriv_, nominal_.u.data(), controls_.lower.data(), controls_.upper.data(), reg_.lambda(), s_.box_qp);
+    st.lambda = std::max(reg_.lambda(), s_.regularization_floor);
+    ok = bp_.run(deriv_, nominal_.u.data(), controls_.lower.data(), controls_.upper.data(), st.lambda, s_.box_qp);
     if (ok) break;
     if (!reg_.increase()) break;
   }

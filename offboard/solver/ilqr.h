@@ -47,6 +47,11 @@ struct IlqrSettings {
   FdSettings fd;
   int derivative_skip = 1; // finite differences every s-th knot (and the last); s = 1: all
   RegularizationSettings regularization;
+  // The backward pass uses max(λ, floor): with λ at 0 after convergence,
+  // Q_uu of weakly costed controls is near singular and the gains explode
+  // (10^6 Nm/rad seen on the HRP-2), which a policy executed on a real
+  // robot, or its noisy encoders, cannot afford. 0: Tassa's schedule as is.
+  double regularization_floor = 0.0;
   BoxQPSettings box_qp;
   int linesearch_steps = 11;         // α = 10^linspace(0, linesearch_min_log10, steps)
   double linesearch_min_log10 = -3;

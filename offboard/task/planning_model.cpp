@@ -34,7 +34,14 @@ void useEulerWithJointDamping(mjModel* m) {
 Expected<model::Hrp2Model> loadPlanningModel(const ModelSpec& spec, double dt) {
   auto hm = model::loadHrp2(modelOptions(spec, dt));
   if (!hm) return hm.error();
-  if (spec.integrator == "euler") useEulerWithJointDamping(hm->model.get());
+  mjModel* m = hm->model.get();
+  if (spec.actuation == "torque" && spec.effort_scale < 1.0) {
+    for (int a = 0; a < m->nu; ++a) {
+      m->actuator_ctrlrange[2 * a] *= spec.effort_scale;
+      m->actuator_ctrlrange[2 * a + 1] *= spec.effort_scale;
+    }
+  }
+  if (spec.integrator == "euler") useEulerWithJointDamping(m);
   return hm;
 }
 

@@ -11,7 +11,8 @@
 // from the actuator's bias into the joint's damping: the same force law,
 // stable at 20 ms (h K1 ≤ 2 K2 + 4 I / h holds with K2 = K1 / 100), except
 // that the servo's force limit no longer clips the damping part.
-// Also here: the settled half-sitting state a test or benchmark starts
+// Torque-driven copies bound the torques at effort_scale times the effort
+// limits (model.effort_scale). Also here: the settled half-sitting state a test or benchmark starts
 // from (the position planning copy standing on its own servos).
 #pragma once
 

@@ -1,6 +1,8 @@
 // offboard/task/task.cpp — phase schedule, targets, dispatch to the cost.
 #include "offboard/task/task.h"
 
+#include "offboard/cost/frame_terms.h"
+
 #include <cmath>
 #include <limits>
 
@@ -42,13 +44,14 @@ int Task::phaseAt(double t) const noexcept {
 double Task::cost(const mjModel* m, mjData* d, const double* u, const solver::KnotInfo& k, double* term_costs,
                   solver::ObjectiveWorkspace& ws) const {
   const auto& p = phases_[static_cast<std::size_t>(phaseAt(k.time))].params;
-  return f_->value(m, d, u, k.terminal, p.data(), spec_.terminal_scale, term_costs, static_cast<cost::CostWorkspace&>(ws));
+  return f_->value(m, d, u, k.terminal, k.time, p.data(), spec_.terminal_scale, term_costs,
+                   static_cast<cost::CostWorkspace&>(ws));
 }
 
 double Task::derivatives(const mjModel* m, mjData* d, const double* u, const solver::KnotInfo& k,
                          const solver::CostDerivatives& out, solver::ObjectiveWorkspace& ws) const {
   const auto& p = phases_[static_cast<std::size_t>(phaseAt(k.time))].params;
-  return f_->derivatives(m, d, u, k.terminal, p.data(), spec_.terminal_scale, out,
+  return f_->derivatives(m, d, u, k.terminal, k.time, p.data(), spec_.terminal_scale, out,
                          static_cast<cost::CostWorkspace&>(ws));
 }
 
@@ -62,14 +65,39 @@ void Task::start(const mjModel* m, mjData* d, double t0, const double* u_hold) {
       if (ts.type == "control" && ts.reference == "holding" && u_hold != nullptr) p.ref.assign(u_hold, u_hold + nu_);
     }
   }
+  // Rate-limited targets start from where their site is.
+  for (int i = 0; i < f_->numTerms(); ++i) {
+    const auto* sp = dynamic_cast<const cost::SitePositionTerm*>(&f_->term(i));
+    if (sp == nullptr) continue;
+    const double* x = d->site_xpos + 3 * sp->site();
+    for (auto& ph : phases_) {
+      cost::TermParams& p = ph.params[static_cast<std::size_t>(i)];
+      p.from = {x[0], x[1], x[2]};
+      p.t_from = t0;
+      p.speed = spec_.target_speed;
+    }
+  }
   phase_ = 0;
   phase_start_ = t0;
   schedule();
 }
 
-double Task::residualNorm(const mjModel* m, mjData* d, int term, int phase) const {
+void Task::advanceTargets(double t) {
+  if (spec_.target_speed <= 0) return;
+  for (int i = 0; i < f_->numTerms(); ++i) {
+    if (!f_->term(i).hasTarget()) continue;
+    const std::array<double, 3> now = phases_[static_cast<std::size_t>(phase_)].params[static_cast<std::size_t>(i)].targetAt(t);
+    for (auto& ph : phases_) {
+      cost::TermParams& p = ph.params[static_cast<std::size_t>(i)];
+      p.from = now;
+      p.t_from = t;
+    }
+  }
+}
+
+double Task::residualNorm(const mjModel* m, mjData* d, int term, int phase, double time) const {
   const cost::Term& t = f_->term(term);
-  const cost::TermContext c{m, d, u_zero_.data(), ws_->scratch.data()};
+  const cost::TermContext c{m, d, u_zero_.data(), ws_->scratch.data(), time};
   t.residual(c, phases_[static_cast<std::size_t>(phase)].params[static_cast<std::size_t>(term)], ws_->r.data(), nullptr);
   double s = 0;
   for (int i = 0; i < t.dim(); ++i) s += ws_->r[static_cast<std::size_t>(i)] * ws_->r[static_cast<std::size_t>(i)];
@@ -77,6 +105,7 @@ double Task::residualNorm(const mjModel* m, mjData* d, int term, int phase) cons
 }
 
 bool Task::update(const mjModel* m, mjData* d, double t) {
+  advanceTargets(t);  // the references move on from where they are now
   bool changed = false;
   while (phase_ + 1 < numPhases()) {
     const PhaseDef& p = phases_[static_cast<std::size_t>(phase_)];
@@ -84,7 +113,8 @@ bool Task::update(const mjModel* m, mjData* d, double t) {
     bool next = elapsed >= p.duration;
     double switch_time = phase_start_ + p.duration;
     if (!next && p.condition_term >= 0 && elapsed >= p.min_duration &&
-        residualNorm(m, d, p.condition_term, phase_) < p.condition_below) {
+        residualNorm(m, d, p.condition_term, phase_, std::numeric_limits<double>::infinity()) < p.condition_below) {
+      // (at t = inf a rate-limited target is its goal: "the hand reached its target")
       next = true;
       switch_time = t;
     }

@@ -71,11 +71,13 @@ class Task final : public solver::Objective {
   int phaseAt(double t) const noexcept;
   const cost::CostFunction& costFunction() const noexcept { return *f_; }
   const TaskSpec& spec() const noexcept { return spec_; }
-  // Residual norm of term i at d (stages computed), with phase p's parameters.
-  double residualNorm(const mjModel* m, mjData* d, int term, int phase) const;
+  // Residual norm of term i at d (stages computed), with phase p's
+  // parameters at time t (a rate-limited target's reference; t = inf: its goal).
+  double residualNorm(const mjModel* m, mjData* d, int term, int phase, double t) const;
 
  private:
   void schedule() noexcept;
+  void advanceTargets(double t);
 
   TaskSpec spec_;
   std::unique_ptr<cost::CostFunction> f_;

@@ -1,6 +1,8 @@
 // offboard/task/task_instance.cpp — file -> model -> controls -> task -> start.
 #include "offboard/task/task_instance.h"
 
+#include <algorithm>
+
 #include "offboard/solver/holding_controls.h"
 #include "offboard/solver/mujoco_support.h"
 #include "offboard/solver/state_space.h"
@@ -25,6 +27,24 @@ Expected<TaskInstance> makeTaskInstance(TaskSpec spec) {
   ti.task = std::move(t.value());
   ti.u_hold.assign(static_cast<std::size_t>(ti.controls.nu()), 0.0);
   if (spec.model.actuation == "torque") {
+    // The joints the solver does not plan are held by the robot's servos:
+    // model them as such (a constant torque lets them drift in the plan).
+    mjModel* mm = ti.planning.model.get();
+    for (int a = 0; a < mm->nu; ++a) {
+      if (std::find(ti.controls.actuator.begin(), ti.controls.actuator.end(), a) != ti.controls.actuator.end()) continue;
+      const int j = mm->actuator_trnid[2 * a];
+      const auto& g = ti.planning.gains.joint[static_cast<std::size_t>(mm->jnt_dofadr[j] - hal::kJointV0)];
+      mm->actuator_gainprm[mjNGAIN * a] = g.k1;
+      mm->actuator_biastype[a] = mjBIAS_AFFINE;
+      mm->actuator_biasprm[mjNBIAS * a] = 0;
+      mm->actuator_biasprm[mjNBIAS * a + 1] = -g.k1;
+      mm->actuator_biasprm[mjNBIAS * a + 2] = -g.k2;
+      mm->actuator_ctrlrange[2 * a] = mm->jnt_range[2 * j];
+      mm->actuator_ctrlrange[2 * a + 1] = mm->jnt_range[2 * j + 1];
+      mm->actuator_ctrllimited[a] = 1;
+      ti.servo_held.push_back(a);
+    }
+    if (spec.model.integrator == "euler") useEulerWithJointDamping(mm);  // their K2 into joint damping
     const int nu = ti.controls.nu(), ndx = 2 * m->nv + m->na;
     ti.K0.assign(static_cast<std::size_t>(nu * ndx), 0.0);
     for (int i = 0; i < nu; ++i) {

@@ -30,6 +30,10 @@ struct TaskInstance {
   // u = u_hold + K0 (x ⊖ x0)), the initial guess that keeps the robot
   // standing at 20 ms (offboard/model's tests); empty when position-driven.
   std::vector<double> K0;
+  // Torque-driven tasks: the actuators that are not controls, turned back
+  // into position servos (the robot's servos hold those joints); their hold
+  // values are servo targets.
+  std::vector<int> servo_held;
   const double* initialGains() const noexcept { return K0.empty() ? nullptr : K0.data(); }
 };
 

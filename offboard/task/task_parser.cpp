@@ -138,7 +138,7 @@ class Reader {
 Status parseModel(const Reader& r, const YAML::Node& n, ModelSpec& m) {
   m.where = r.ref(n);
   if (Status s = r.requireMap(n, "model"); !s) return s;
-  if (Status s = r.checkKeys(n, "model", {"scene", "actuation", "integrator", "solver_iterations", "contact_timeconst"}); !s)
+  if (Status s = r.checkKeys(n, "model", {"scene", "actuation", "integrator", "solver_iterations", "contact_timeconst", "effort_scale"}); !s)
     return s;
   if (n["scene"]) {
     if (Status s = r.oneOf(n["scene"], "model.scene", {"flat", "table"}, m.scene); !s) return s;
@@ -152,6 +152,10 @@ Status parseModel(const Reader& r, const YAML::Node& n, ModelSpec& m) {
   if (n["solver_iterations"]) {
     if (Status s = r.integer(n["solver_iterations"], "model.solver_iterations", m.solver_iterations); !s) return s;
     if (m.solver_iterations < 1) return r.err(n["solver_iterations"], "model.solver_iterations", "must be at least 1");
+  }
+  if (n["effort_scale"]) {
+    if (Status s = r.positive(n["effort_scale"], "model.effort_scale", m.effort_scale); !s) return s;
+    if (m.effort_scale > 1.0) return r.err(n["effort_scale"], "model.effort_scale", "must be in (0, 1]");
   }
   if (n["contact_timeconst"]) {
     if (Status s = r.positive(n["contact_timeconst"], "model.contact_timeconst", m.contact_timeconst); !s) return s;
@@ -321,7 +325,8 @@ Expected<TaskSpec> parseRoot(const Reader& r, const YAML::Node& root) {
   t.file = r.file();
   if (!root.IsMap()) return r.err(root, "", "a task file is a mapping (task, model, horizon, terms, phases)");
   if (Status s = r.checkKeys(root, "",
-                             {"task", "description", "model", "controls", "horizon", "terminal_scale", "phase_lookahead", "terms", "phases"});
+                             {"task", "description", "model", "controls", "horizon", "terminal_scale", "phase_lookahead", "target_speed", "terms",
+                              "phases"});
       !s)
     return s.error();
   if (!root["task"]) return r.err(root, "task", "missing (the task's name)");
@@ -353,6 +358,9 @@ Expected<TaskSpec> parseRoot(const Reader& r, const YAML::Node& root) {
     if (!la.IsScalar() || (la.Scalar() != "true" && la.Scalar() != "false"))
       return r.err(la, "phase_lookahead", "expected true or false");
     t.phase_lookahead = la.Scalar() == "true";
+  }
+  if (root["target_speed"]) {
+    if (Status s = r.nonNegative(root["target_speed"], "target_speed", t.target_speed); !s) return s.error();
   }
   const auto terms = root["terms"];
   if (!terms) return r.err(root, "terms", "missing (the cost terms)");

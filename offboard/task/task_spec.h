@@ -35,6 +35,10 @@ struct ModelSpec {
   std::string integrator = "euler";  // euler | implicit (planning copy)
   int solver_iterations = 10;
   double contact_timeconst = 0.04;   // s
+  // Torque-driven: the planner's torque bounds as a fraction of the joints'
+  // effort limits, leaving the servos that execute the plan headroom for
+  // their damping and the feedback.
+  double effort_scale = 1.0;
   SourceRef where;
 };
 
@@ -96,6 +100,9 @@ struct TaskSpec {
   // phase begins (the paper's sequence of cost functions); true: knots
   // beyond a duration-limited phase's end already use the next phase.
   bool phase_lookahead = false;
+  // m/s: a tracked target's reference moves towards its goal at most this
+  // fast (0: the goal at once).
+  double target_speed = 0;
   std::vector<TermSpec> terms;
   std::vector<PhaseSpec> phases;  // empty: one phase with the terms' own weights and targets
 };

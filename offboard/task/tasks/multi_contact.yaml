@@ -14,9 +14,11 @@ model:
   integrator: euler
   solver_iterations: 10
   contact_timeconst: 0.04
+  effort_scale: 0.7        # torque headroom for the servos that execute the plan
 controls: {exclude: [HEAD_JOINT0, HEAD_JOINT1, RARM_JOINT6, LARM_JOINT6]}
 horizon: {knots: 25, dt: 0.02}
 terminal_scale: 5
+target_speed: 0.3          # m/s: targets are approached as moving references
 terms:
   - name: right_hand
     type: site_position
@@ -33,7 +35,7 @@ terms:
   - {name: right_foot, type: site_placement, site: right_foot, orientation_scale: 0.3, weight: 2000}
   - {name: left_foot, type: site_placement, site: left_foot, orientation_scale: 0.3, weight: 2000}
   - {name: capture_point, type: capture_point, body: waist, support: [right_foot, left_foot], weight: 50}
-  - {name: joint_velocity, type: joint_velocity, weight: 0.05}
+  - {name: joint_velocity, type: joint_velocity, weight: 0.5}
   - {name: joint_torque, type: control, reference: holding, weight: 0.0001}
   - {name: posture, type: posture, reference: initial, weight: 0.5}
 phases:

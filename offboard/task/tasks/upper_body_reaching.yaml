@@ -16,6 +16,7 @@ controls: [CHEST_JOINT0, CHEST_JOINT1,
            LARM_JOINT0, LARM_JOINT1, LARM_JOINT2, LARM_JOINT3]
 horizon: {knots: 25, dt: 0.02}
 terminal_scale: 5
+target_speed: 0.3          # m/s: targets are approached as moving references
 terms:
   - name: right_hand
     type: site_position

@@ -12,10 +12,12 @@ model:
   integrator: euler        # see offboard/task/planning_model.h
   solver_iterations: 10
   contact_timeconst: 0.04
+  effort_scale: 0.7        # torque headroom for the servos that execute the plan
 # The head and the hand grippers are held by the robot's servos, not planned.
 controls: {exclude: [HEAD_JOINT0, HEAD_JOINT1, RARM_JOINT6, LARM_JOINT6]}
 horizon: {knots: 25, dt: 0.02}
 terminal_scale: 5
+target_speed: 0.3          # m/s: targets are approached as moving references
 terms:
   - name: right_hand
     type: site_position
@@ -28,6 +30,6 @@ terms:
   - {name: capture_point, type: capture_point, body: waist, support: [right_foot, left_foot], weight: 200}
   - {name: torso_upright, type: upright, body: CHEST_LINK1, weight: 20}
   - {name: waist_upright, type: upright, body: waist, weight: 20}
-  - {name: joint_velocity, type: joint_velocity, weight: 0.05}
+  - {name: joint_velocity, type: joint_velocity, weight: 0.5}
   - {name: joint_torque, type: control, reference: holding, weight: 0.0001}
   - {name: posture, type: posture, reference: initial, weight: 0.5}

@@ -1,0 +1,24 @@
+# tests/mpc: the MPC loop's parts (mpc_unit_test) and in-process runs of the
+# three tasks against the lockstep simulated robot (mpc_inprocess_test),
+# label mpc; hrp2-mpc's command-line errors. Costs per test in each file.
+include(${PROJECT_SOURCE_DIR}/offboard/solver/SolverArch.cmake)
+hrp2_add_gtest(mpc_unit_test
+  SOURCES mpc_unit_test.cpp
+  LIBS hrp2_mpc
+  LABEL mpc)
+hrp2_solver_arch(mpc_unit_test)
+hrp2_add_gtest(mpc_inprocess_test
+  SOURCES mpc_inprocess_test.cpp
+  LIBS hrp2_mpc
+  LABEL mpc
+  TIMEOUT 600)
+hrp2_solver_arch(mpc_inprocess_test)
+
+# hrp2-mpc: a bad flag or input is one line, exit code 2.
+add_test(NAME hrp2_mpc_bad_flag COMMAND hrp2-mpc --iterations zero)
+set_tests_properties(hrp2_mpc_bad_flag PROPERTIES LABELS mpc PASS_REGULAR_EXPRESSION "^hrp2-mpc: --iterations: .*\\(see --help\\)\n$")
+add_test(NAME hrp2_mpc_bad_task COMMAND hrp2-mpc --task ${CMAKE_CURRENT_SOURCE_DIR}/bad_task.yaml)
+set_tests_properties(hrp2_mpc_bad_task PROPERTIES LABELS mpc
+  PASS_REGULAR_EXPRESSION "bad_task.yaml:6: term 'right_hand', field 'weight': expected a number, got 'lots'")
+add_test(NAME hrp2_mpc_bad_target COMMAND hrp2-mpc --target right_hand=0.3,-0.3)
+set_tests_properties(hrp2_mpc_bad_target PROPERTIES LABELS mpc PASS_REGULAR_EXPRESSION "--target 'right_hand=0.3,-0.3': the position is not three numbers")
