@@ -1,0 +1,267 @@
+// tests/solver/solver_bench.cpp — the solver's iteration time on the HRP-2.
+//
+// The MPC regime of hrp2-mpc: the whole-body reaching task (torque-driven,
+// 26 controls, planning copy at 20 ms, Euler), N = 25 knots; each measured
+// cycle shifts the solution by one knot from the plan's own next state
+// (the warm start) and runs one iteration. Per thread count (and per
+// derivative-skip lever) it reports the median iteration time and its split
+// (derivatives / backward pass / line search), beside the paper's figures
+// (≈ 50 ms = 40 ms derivatives + 10 ms backward pass, 12 cores at 4 GHz,
+// 25 DOF), and as ratios to the same run's baselines: the single-thread
+// mj_step of the planning model, and the first thread count's iteration.
+// It also runs MuJoCo's own `mujoco-derivative` on the same planning model
+// (saved as .mjb). Summary lines:
+//   RESULT solver-iteration model=hrp2 knots=25 threads=N median_ms=.. derivatives_ms=.. backward_ms=.. linesearch_ms=..
+//   RESULT solver-iteration-lever model=hrp2 knots=25 threads=N derivative_skip=S median_ms=.. ...
+//   RESULT mj-step model=hrp2-planning threads=1 median_us=.. steps_per_s=..
+//   RESULT mujoco-derivative model=hrp2-planning forward_ms=.. inverse_ms=..
+// Flags (before Google Benchmark's own): --threads=1,2[,16...] --derivative_skip=S (1)
+// --lever_skip=S (2; 0: none) --cycles=N (40).
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <unistd.h>
+#include <string>
+#include <vector>
+
+#include "offboard/solver/ilqr.h"
+#include "offboard/task/planning_model.h"
+#include "offboard/task/task_instance.h"
+
+namespace {
+
+using namespace hrp2;
+using Clock = std::chrono::steady_clock;
+
+struct Options {
+  std::vector<int> threads{1, 2};
+  int skip = 1;
+  int lever_skip = 2;
+  int cycles = 40;
+};
+Options g_opt;
+
+struct Split {
+  std::vector<double> total, deriv, back, ls, shift;
+  int accepted = 0;
+};
+std::map<std::pair<int, int>, Split> g_results;  // (threads, skip)
+double g_step_us = 0;
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+struct Problem {
+  task::TaskInstance ti;
+  std::vector<double> x0;
+};
+
+Problem& problem() {
+  static Problem* p = [] {
+    auto* pr = new Problem;
+    auto ti = task::loadTaskInstance(task::shippedTaskPath("whole_body_reaching"));
+    if (!ti) {
+      std::fprintf(stderr, "solver_bench: %s\n", ti.error().message.c_str());
+      std::exit(2);
+    }
+    pr->ti = std::move(ti.value());
+    pr->x0 = *task::settledHalfSitting(pr->ti.spec.model, pr->ti.spec.dt);
+    if (Status st = task::startTaskInstance(pr->ti, pr->x0.data(), 0.0); !st) {
+      std::fprintf(stderr, "solver_bench: %s\n", st.error().message.c_str());
+      std::exit(2);
+    }
+    return pr;
+  }();
+  return *p;
+}
+
+void BM_SolverIteration(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  const int skip = static_cast<int>(state.range(1));
+  Problem& p = problem();
+  solver::IlqrSettings s;
+  s.knots = 25;
+  s.threads = threads;
+  s.derivative_skip = skip;
+  s.regularization_floor = 0.01;  // as hrp2-mpc
+  auto created = solver::Ilqr::create(p.ti.planning.model.get(), p.ti.controls, *p.ti.task, s);
+  if (!created) {
+    state.SkipWithError(created.error().message.c_str());
+    return;
+  }
+  solver::Ilqr& I = **created;
+  if (!I.reset(p.x0.data(), 0.0, p.ti.u_hold.data(), p.ti.initialGains())) {
+    state.SkipWithError("reset failed");
+    return;
+  }
+  for (int i = 0; i < 5; ++i) (void)I.iterate();  // the first cycle's warm-up, not measured
+  Split& r = g_results[{threads, skip}];
+  r = Split{};
+  std::vector<double> x1(static_cast<std::size_t>(I.space().nx));
+  for (auto _ : state) {
+    const solver::Trajectory& tr = I.nominal();
+    std::copy(tr.xAt(1), tr.xAt(1) + I.space().nx, x1.begin());
+    const double t1 = tr.t0 + tr.dt;
+    const auto t0 = Clock::now();
+    const Status sh = I.shift(x1.data(), t1);
+    const auto t_shift = Clock::now();
+    auto it = I.iterate();
+    const auto t_end = Clock::now();
+    if (!sh || !it) {
+      state.SkipWithError("solver error");
+      return;
+    }
+    const double shift_ms = std::chrono::duration<double, std::milli>(t_shift - t0).count();
+    const double iter_ms = std::chrono::duration<double, std::milli>(t_end - t_shift).count();
+    state.SetIterationTime(iter_ms * 1e-3);
+    r.total.push_back(iter_ms);
+    r.deriv.push_back(it->derivatives_ms);
+    r.back.push_back(it->backward_ms);
+    r.ls.push_back(it->linesearch_ms);
+    r.shift.push_back(shift_ms);
+    r.accepted += it->accepted ? 1 : 0;
+  }
+  state.counters["median_ms"] = median(r.total);
+  state.counters["derivatives_ms"] = median(r.deriv);
+  state.counters["backward_ms"] = median(r.back);
+  state.counters["linesearch_ms"] = median(r.ls);
+  state.counters["shift_ms"] = median(r.shift);
+  state.counters["accepted"] = r.accepted;
+}
+
+void BM_MjStep(benchmark::State& state) {
+  Problem& p = problem();
+  const mjModel* m = p.ti.planning.model.get();
+  auto d = model::makeData(m);
+  std::vector<double> samples;
+  solver::setState(m, d->get(), p.x0.data());
+  p.ti.controls.apply(p.ti.u_hold.data(), (*d)->ctrl);
+  for (auto _ : state) {
+    solver::setState(m, d->get(), p.x0.data());  // the same standing state every time
+    const auto t0 = Clock::now();
+    mj_step(m, d->get());
+    const double us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+    state.SetIterationTime(us * 1e-6);
+    samples.push_back(us);
+  }
+  g_step_us = median(samples);
+  state.counters["median_us"] = g_step_us;
+}
+
+std::vector<int> parseList(const char* s) {
+  std::vector<int> v;
+  for (const char* q = s; *q;) {
+    char* end = nullptr;
+    const long x = std::strtol(q, &end, 10);
+    if (end == q || x < 1 || x > 256) {
+      std::fprintf(stderr, "solver_bench: --threads=%s: expected a comma-separated list of 1..256\n", s);
+      std::exit(2);
+    }
+    v.push_back(static_cast<int>(x));
+    q = *end == ',' ? end + 1 : end;
+  }
+  return v;
+}
+
+void runMujocoDerivative() {
+  char path[] = "/tmp/hrp2_planning_XXXXXX.mjb";
+  const int fd = mkstemps(path, 4);
+  if (fd < 0) return;
+  close(fd);
+  mj_saveModel(problem().ti.planning.model.get(), path, nullptr, 0);
+  const std::string cmd = std::string("mujoco-derivative ") + path + " 1 20 5 2>&1";
+  std::FILE* f = popen(cmd.c_str(), "r");
+  double fwd = -1, inv = -1;
+  if (f != nullptr) {
+    char line[256];
+    std::printf("\n--- mujoco-derivative on the same planning model (1 thread, 20 iterations) ---\n");
+    while (std::fgets(line, sizeof(line), f) != nullptr) {
+      std::fputs(line, stdout);
+      std::sscanf(line, " forward : %lf", &fwd);
+      std::sscanf(line, " inverse : %lf", &inv);
+    }
+    pclose(f);
+  }
+  unlink(path);
+  if (fwd >= 0)
+    std::printf("RESULT mujoco-derivative model=hrp2-planning forward_ms=%.2f inverse_ms=%.2f\n", fwd, inv);
+  else
+    std::printf("mujoco-derivative not found (libmujoco-samples): skipped\n");
+}
+
+void summary() {
+  std::printf("\n=== whole-body iLQR iteration on the HRP-2 (nv 36, nu %d, N 25 knots of 20 ms) ===\n",
+              problem().ti.controls.nu());
+  std::printf("paper: ~50 ms per iteration = ~40 ms derivatives (parallel) + ~10 ms backward pass, ~1 ms per\n"
+              "       line-search step; 12 cores at 4 GHz, 25 DOF. Here: %d hardware threads.\n",
+              solver::ThreadPool::hardwareThreads());
+  std::printf("baseline, same run: single-thread mj_step of the planning model %.1f us (%.0f steps/s)\n", g_step_us,
+              g_step_us > 0 ? 1e6 / g_step_us : 0.0);
+  std::printf("%8s %6s %10s %13s %11s %13s %9s %10s %12s\n", "threads", "skip", "median_ms", "derivatives", "backward",
+              "line search", "shift", "x paper", "in mj_steps");
+  double base = 0;
+  for (const auto& [key, r] : g_results) {
+    const double med = median(r.total);
+    if (base == 0) base = med;
+    std::printf("%8d %6d %10.1f %13.1f %11.1f %13.1f %9.1f %10.2f %12.0f   (%.2fx the first row; %zu cycles, %d accepted)\n",
+                key.first, key.second, med, median(r.deriv), median(r.back), median(r.ls), median(r.shift), med / 50.0,
+                g_step_us > 0 ? med * 1e3 / g_step_us : 0.0, med / base, r.total.size(), r.accepted);
+  }
+  for (const auto& [key, r] : g_results) {
+    const char* name = key.second == g_opt.skip ? "solver-iteration" : "solver-iteration-lever";
+    std::printf("RESULT %s model=hrp2 knots=25 threads=%d", name, key.first);
+    if (key.second != g_opt.skip) std::printf(" derivative_skip=%d", key.second);
+    std::printf(" median_ms=%.2f derivatives_ms=%.2f backward_ms=%.2f linesearch_ms=%.2f\n", median(r.total),
+                median(r.deriv), median(r.back), median(r.ls));
+  }
+  if (g_step_us > 0) std::printf("RESULT mj-step model=hrp2-planning threads=1 median_us=%.2f steps_per_s=%.0f\n", g_step_us, 1e6 / g_step_us);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<char*> rest{argv[0]};
+  for (int i = 1; i < argc; ++i) {
+    if (std::strncmp(argv[i], "--threads=", 10) == 0) {
+      g_opt.threads = parseList(argv[i] + 10);
+    } else if (std::strncmp(argv[i], "--derivative_skip=", 18) == 0) {
+      g_opt.skip = std::max(1, std::atoi(argv[i] + 18));
+    } else if (std::strncmp(argv[i], "--lever_skip=", 13) == 0) {
+      g_opt.lever_skip = std::max(0, std::atoi(argv[i] + 13));
+    } else if (std::strncmp(argv[i], "--cycles=", 9) == 0) {
+      g_opt.cycles = std::max(5, std::atoi(argv[i] + 9));
+    } else {
+      rest.push_back(argv[i]);
+    }
+  }
+  int n = static_cast<int>(rest.size());
+  benchmark::Initialize(&n, rest.data());
+  benchmark::RegisterBenchmark("mj_step/planning", BM_MjStep)->UseManualTime()->Iterations(2000)->Unit(benchmark::kMicrosecond);
+  for (int t : g_opt.threads) {
+    benchmark::RegisterBenchmark("solver_iteration", BM_SolverIteration)
+        ->Args({t, g_opt.skip})
+        ->UseManualTime()
+        ->Iterations(g_opt.cycles)
+        ->Unit(benchmark::kMillisecond);
+    if (g_opt.lever_skip > 0 && g_opt.lever_skip != g_opt.skip)
+      benchmark::RegisterBenchmark("solver_iteration", BM_SolverIteration)
+          ->Args({t, g_opt.lever_skip})
+          ->UseManualTime()
+          ->Iterations(g_opt.cycles)
+          ->Unit(benchmark::kMillisecond);
+  }
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  summary();
+  runMujocoDerivative();
+  return 0;
+}
