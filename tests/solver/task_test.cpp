@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "offboard/cost/frame_terms.h"
 #include "offboard/solver/holding_controls.h"
 #include "offboard/solver/ilqr.h"
 #include "offboard/task/task_builder.h"
@@ -169,6 +170,61 @@ TEST(TaskBuild, PhasesSwitchByTimeAndConditionAndTargetsMove) {
   EXPECT_EQ(task.phase(), 2);
   EXPECT_EQ(task.phaseDef(2).params[static_cast<std::size_t>(hand)].target, here);  // operator's target wins
   EXPECT_FALSE(task.setTarget("elbow", here));
+}
+
+TEST(TaskBuild, WithoutLookaheadAPhaseChangeAppliesToTheWholeHorizonWhenItBegins) {
+  Toy toy = loadToy();
+  const mjModel* m = toy.model.get();
+  mjData* d = toy.data.get();
+  std::string yaml = kToyTask;
+  yaml.replace(yaml.find("phase_lookahead: true"), 21, "phase_lookahead: false");
+  auto spec = parseTaskText(yaml, "toy.yaml");
+  ASSERT_TRUE(spec);
+  auto controls = buildControls(*spec, m);
+  auto task = buildTask(*spec, m, controls->nu());
+  ASSERT_TRUE(task);
+  std::vector<double> u(static_cast<std::size_t>(controls->nu()), 0.0);
+  (*task)->start(m, d, 0.0, u.data());
+  EXPECT_EQ((*task)->phaseAt(0.5), 0);  // past the first phase's 0.1 s: still phase 0 for the solver
+  EXPECT_TRUE((*task)->update(m, d, 0.12));
+  EXPECT_EQ((*task)->phaseAt(0.12), 1);
+  EXPECT_EQ((*task)->phaseAt(5.0), 1);
+}
+
+TEST(TaskBuild, RateLimitedTargetsMoveFromTheSiteTowardsTheGoal) {
+  Toy toy = loadToy();
+  const mjModel* m = toy.model.get();
+  mjData* d = toy.data.get();
+  std::string yaml = kToyTask;
+  yaml += "target_speed: 0.5\n";
+  auto spec = parseTaskText(yaml, "toy.yaml");
+  ASSERT_TRUE(spec) << spec.error().message;
+  auto controls = buildControls(*spec, m);
+  auto task = buildTask(*spec, m, controls->nu());
+  ASSERT_TRUE(task);
+  std::vector<double> u(static_cast<std::size_t>(controls->nu()), 0.0);
+  (*task)->start(m, d, 0.0, u.data());
+  const int hand = (*task)->costFunction().indexOf("hand");
+  const int site = mj_name2id(m, mjOBJ_SITE, "hand");
+  const std::array<double, 3> h = {d->site_xpos[3 * site], d->site_xpos[3 * site + 1], d->site_xpos[3 * site + 2]};
+  const cost::TermParams& p = (*task)->phaseDef(0).params[static_cast<std::size_t>(hand)];
+  const std::array<double, 3> goal = p.target;
+  const double dist = std::sqrt((goal[0] - h[0]) * (goal[0] - h[0]) + (goal[1] - h[1]) * (goal[1] - h[1]) +
+                                (goal[2] - h[2]) * (goal[2] - h[2]));
+  ASSERT_GT(dist, 0.2);
+  EXPECT_EQ(p.targetAt(0.0), h);  // starts at the site
+  const std::array<double, 3> mid = p.targetAt(0.2);  // 0.1 m along the way
+  double moved = 0;
+  for (int i = 0; i < 3; ++i) moved += (mid[static_cast<std::size_t>(i)] - h[static_cast<std::size_t>(i)]) * (mid[static_cast<std::size_t>(i)] - h[static_cast<std::size_t>(i)]);
+  EXPECT_NEAR(std::sqrt(moved), 0.1, 1e-9);
+  EXPECT_EQ(p.targetAt(100.0), goal);
+  // A new goal is approached from where the reference is, not from the site.
+  (*task)->update(m, d, 0.2);
+  ASSERT_TRUE((*task)->setTarget("hand", {h[0], h[1], h[2]}));
+  EXPECT_EQ((*task)->phase(), 1);  // the first phase lasted 0.1 s
+  const cost::TermParams& q = (*task)->phaseDef(1).params[static_cast<std::size_t>(hand)];
+  EXPECT_EQ(q.targetAt(0.2), mid);
+  EXPECT_EQ(q.targetAt(100.0), h);
 }
 
 TEST(TaskBuild, TheToyTaskIsSolvable) {
