@@ -15,6 +15,9 @@ BUILD ?= build
 CMAKE_FLAGS ?=
 CTEST_FLAGS ?= --output-on-failure
 
+RUN_SECONDS ?= 20
+JITTER_SECONDS ?= 10
+
 .PHONY: all deps build test test-unit test-tsan cross run bench jitter clean
 
 all: build
@@ -44,6 +47,17 @@ cross: deps
 	  -DHRP2_OFFBOARD=OFF -DHRP2_BENCH=OFF > build-aarch64.configure.log 2>&1 || { cat build-aarch64.configure.log; exit 1; }
 	@cmake --build build-aarch64 -j $(JOBS)
 	cd build-aarch64 && ctest -j $(JOBS) $(CTEST_FLAGS)
+
+# The main job (for now: the simulated robot under hrp2-rt tracking the
+# synthetic wave policy; replaced by sim + hrp2-rt + hrp2-mpc over DDS).
+run: build
+	$(BUILD)/rt/app/hrp2-rt --hal=sim:mode=wall --policy=wave --duration=$(RUN_SECONDS)
+
+bench: build
+	$(BUILD)/tests/bench/rt_bench
+
+jitter: build
+	bash tests/jitter/jitter.sh $(BUILD)/rt/app/hrp2-rt --seconds $(JITTER_SECONDS)
 
 clean:
 	rm -rf build build-tsan build-aarch64 *.configure.log

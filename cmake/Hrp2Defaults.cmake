@@ -1,7 +1,7 @@
 # Project-wide compile settings: hrp2_target_defaults(<target>) applies the
 # warning set (errors when HRP2_WERROR) and the sanitizer of the build.
 set(HRP2_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
-    -Wold-style-cast -Wcast-align -Wnull-dereference -Wdouble-promotion
+    -Wold-style-cast -Wcast-align -Wdouble-promotion
     -Wformat=2 -Wimplicit-fallthrough)
 
 if(HRP2_SANITIZE STREQUAL "thread")

@@ -3,3 +3,7 @@
 add_executable(hrp2-rt hrp2_rt_main.cpp status_line.cpp link_factory.cpp ${HRP2_ALLOC_INTERPOSER})
 target_link_libraries(hrp2-rt PRIVATE hrp2_runtime CLI11::CLI11)
 hrp2_target_defaults(hrp2-rt)
+if(TARGET hrp2_sim_backend)
+  target_link_libraries(hrp2-rt PRIVATE hrp2_sim_backend)
+  target_compile_definitions(hrp2-rt PRIVATE HRP2_HAVE_SIM=1)
+endif()

@@ -2,10 +2,18 @@
 #include "rt/app/link_factory.h"
 
 #include "hal/model_backend.h"
+#if HRP2_HAVE_SIM
+#include "drivers/sim/sim_backend.h"
+#endif
 
 namespace hrp2::rt {
 
-void registerBuiltinBackends(hal::Registry& registry) { hal::registerModelBackend(registry); }
+void registerBuiltinBackends(hal::Registry& registry) {
+  hal::registerModelBackend(registry);
+#if HRP2_HAVE_SIM
+  sim::registerSimBackend(registry);
+#endif
+}
 
 bool isLinkSpec(std::string_view) { return false; }
 std::string linkSourceHelp() { return ""; }

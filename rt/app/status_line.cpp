@@ -57,7 +57,7 @@ std::string exitSummary(const RuntimeStatus& s, const policy::RejectCounters* re
       "clamped ticks %llu\n"
       "RTSUMMARY ticks=%llu overruns=%llu wake_p50_us=%.0f wake_p99_us=%.0f wake_p999_us=%.0f wake_max_us=%.1f "
       "tick_p50_us=%.0f tick_p99_us=%.0f tick_p999_us=%.0f tick_max_us=%.1f allocs=%lld minflt=%ld majflt=%ld "
-      "accepted=%llu rejected=%llu mode=%s\n",
+      "accepted=%llu rejected=%llu wake_count=%llu tick_count=%llu missed=%llu mode=%s\n",
       seconds, rate_hz, static_cast<unsigned long long>(s.loop.ticks), static_cast<unsigned long long>(s.loop.overruns),
       static_cast<unsigned long long>(s.loop.missed_periods), s.wakeup.min_us, s.wakeup.mean_us, s.wakeup.p50_us,
       s.wakeup.p99_us, s.wakeup.p999_us, s.wakeup.max_us, s.duration.min_us, s.duration.mean_us, s.duration.p50_us,
@@ -75,7 +75,8 @@ std::string exitSummary(const RuntimeStatus& s, const policy::RejectCounters* re
       s.duration.max_us, s.allocations_measured ? static_cast<long long>(s.rt_allocations) : -1LL,
       s.loop.minor_faults_after_warmup, s.loop.major_faults_after_warmup,
       static_cast<unsigned long long>(s.receiver.accepted), static_cast<unsigned long long>(s.receiver.rejected),
-      policy::toString(s.mode).data());
+      static_cast<unsigned long long>(s.wakeup.count), static_cast<unsigned long long>(s.duration.count),
+      static_cast<unsigned long long>(s.loop.missed_periods), policy::toString(s.mode).data());
   std::string out = buf;
   if (s.hal_state == hal::Lifecycle::kError) {
     out += "  HAL fault: joint " + std::to_string(s.hal_fault.joint) + " (" +

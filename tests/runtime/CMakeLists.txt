@@ -3,3 +3,6 @@ hrp2_add_gtest(runtime_test
   LIBS hrp2_runtime
   LABEL runtime
   TIMEOUT 180)
+
+add_test(NAME hrp2_rt_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:hrp2-rt> $<TARGET_FILE:hrp2-policy>)
+set_tests_properties(hrp2_rt_cli PROPERTIES LABELS runtime TIMEOUT 120)

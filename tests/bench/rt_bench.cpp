@@ -1,0 +1,154 @@
+// Benchmarks of the RT path: triple-buffer publish and read, and the tick's
+// compute (30 joints, feedback mode, 72-dimensional state: one K dx product,
+// state difference, limits). Google Benchmark for the medians; then a
+// per-call distribution of the tick compute (median and p99.9 over 200k
+// calls, each timed with CLOCK_MONOTONIC) and the RESULT lines:
+//   RESULT triple-buffer publish_ns=.. read_ns=.. read_fresh_ns=..
+//   RESULT tick-compute joints=30 p50_us=.. p999_us=.. clock_overhead_ns=..
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <map>
+#include <string>
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+#include "policy/evaluate.h"
+#include "policy/resample.h"
+#include "policy/wave_policy.h"
+#include "rt/clock.h"
+#include "rt/triple_buffer.h"
+
+namespace {
+
+namespace hp = hrp2::policy;
+
+struct Small {
+  std::uint64_t seq = 0;
+  double payload[7] = {};
+};
+
+void BM_TripleBufferPublish(benchmark::State& state) {
+  hrp2::rt::TripleBuffer<Small> tb;
+  std::uint64_t s = 0;
+  for (auto _ : state) {
+    tb.writeSlot().seq = ++s;
+    tb.publish();
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_TripleBufferPublish);
+
+void BM_TripleBufferReadClean(benchmark::State& state) {  // nothing new: one relaxed load
+  hrp2::rt::TripleBuffer<Small> tb;
+  tb.writeSlot().seq = 1;
+  tb.publish();
+  tb.update();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(tb.update());
+    benchmark::DoNotOptimize(tb.readSlot().seq);
+  }
+}
+BENCHMARK(BM_TripleBufferReadClean);
+
+// A fresh read (the exchange) costs this minus BM_TripleBufferPublish.
+void BM_TripleBufferPublishThenRead(benchmark::State& state) {
+  hrp2::rt::TripleBuffer<Small> tb;
+  std::uint64_t s = 0;
+  for (auto _ : state) {
+    tb.writeSlot().seq = ++s;
+    tb.publish();
+    benchmark::DoNotOptimize(tb.update());
+    benchmark::DoNotOptimize(tb.readSlot().seq);
+  }
+}
+BENCHMARK(BM_TripleBufferPublishThenRead);
+
+struct TickWorkload {
+  TickWorkload() : plan(std::make_unique<hp::TickPlan>()) {
+    hp::Policy p;
+    hp::makeWavePolicy({}, 0, 0, 1, p);
+    hp::resample(p, nullptr, 0, 1'000'000, *plan);
+    std::copy(plan->qAt(100), plan->qAt(100) + hp::kNq, x.q.begin());
+    std::copy(plan->vAt(100), plan->vAt(100) + hp::kNv, x.v.begin());
+    x.q[7 + 19] += 0.01;
+    x.has_orientation = x.has_pose = true;
+    prev = out.q_cmd;
+  }
+  void run(int i) {
+    hp::evaluateTick(*plan, i, hp::TrackingMode::kFeedback, x, dx, out);
+    benchmark::DoNotOptimize(hp::limitCommand(out.q_cmd, prev, 0.001));
+    prev = out.q_cmd;
+  }
+  std::unique_ptr<hp::TickPlan> plan;
+  hp::MeasuredState x;
+  double dx[hp::kNdx];
+  hp::EvalOutput out;
+  std::array<double, hrp2::hal::kNumJoints> prev{};
+};
+
+void BM_TickComputeFeedback(benchmark::State& state) {
+  TickWorkload w;
+  int i = 0;
+  for (auto _ : state) {
+    w.run(i);
+    i = (i + 1) % w.plan->n_ticks;
+  }
+}
+BENCHMARK(BM_TickComputeFeedback);
+
+class Capture : public benchmark::ConsoleReporter {
+ public:
+  // Keeps the median of the repetitions (or the single run) per benchmark.
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const auto& r : runs) {
+      if (r.run_type == Run::RT_Aggregate && r.aggregate_name != "median") continue;
+      ns[r.run_name.function_name] = r.GetAdjustedRealTime();
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+  std::map<std::string, double> ns;
+};
+
+double percentile(std::vector<std::int64_t>& v, double q) {
+  const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return static_cast<double>(v[k]);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Medians of 5 repetitions unless the caller says otherwise.
+  std::vector<char*> args(argv, argv + argc);
+  std::string reps = "--benchmark_repetitions=5", agg = "--benchmark_report_aggregates_only=true";
+  args.push_back(reps.data());
+  args.push_back(agg.data());
+  int n = static_cast<int>(args.size());
+  benchmark::Initialize(&n, args.data());
+  Capture reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+
+  // Per-call distribution of the tick compute.
+  TickWorkload w;
+  constexpr int kCalls = 200'000;
+  std::vector<std::int64_t> t(kCalls), overhead(kCalls);
+  for (int i = 0; i < kCalls; ++i) {
+    const std::int64_t a = hrp2::rt::monotonicNowNs();
+    w.run(i % w.plan->n_ticks);
+    t[static_cast<std::size_t>(i)] = hrp2::rt::monotonicNowNs() - a;
+  }
+  for (int i = 0; i < kCalls; ++i) {
+    const std::int64_t a = hrp2::rt::monotonicNowNs();
+    overhead[static_cast<std::size_t>(i)] = hrp2::rt::monotonicNowNs() - a;
+  }
+  const double clock_ns = percentile(overhead, 0.5);
+  const double p50 = percentile(t, 0.5), p999 = percentile(t, 0.999);
+  const double publish = reporter.ns["BM_TripleBufferPublish"];
+  std::printf("RESULT triple-buffer publish_ns=%.1f read_ns=%.1f read_fresh_ns=%.1f\n", publish,
+              reporter.ns["BM_TripleBufferReadClean"], reporter.ns["BM_TripleBufferPublishThenRead"] - publish);
+  std::printf("RESULT tick-compute joints=30 p50_us=%.2f p999_us=%.2f clock_overhead_ns=%.0f bench_median_us=%.2f\n",
+              p50 * 1e-3, p999 * 1e-3, clock_ns, reporter.ns["BM_TickComputeFeedback"] * 1e-3);
+  return 0;
+}
