@@ -5,4 +5,5 @@ hrp2_add_gtest(runtime_test
   TIMEOUT 180)
 
 add_test(NAME hrp2_rt_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:hrp2-rt> $<TARGET_FILE:hrp2-policy>)
-set_tests_properties(hrp2_rt_cli PROPERTIES LABELS runtime TIMEOUT 120)
+set_tests_properties(hrp2_rt_cli PROPERTIES LABELS runtime TIMEOUT 180
+  ENVIRONMENT "HRP2_EMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}")

@@ -2,15 +2,18 @@
 # hrp2-rt's command line: bad flags and failing backends exit non-zero with
 # one clear line; a lockstep run ends with its summary; SIGTERM stops a
 # wall-clock run cleanly with the summary; a replayed policy file is tracked.
-# usage: cli_test.sh HRP2_RT HRP2_POLICY
+# usage: cli_test.sh HRP2_RT HRP2_POLICY  (cross builds: HRP2_EMULATOR=qemu-...)
 set -uo pipefail
-rt=$1
-tool=$2
+emu=${HRP2_EMULATOR:-}
+rt_bin=$1
+tool_bin=$2
+rt() { $emu "$rt_bin" "$@"; }
+tool() { $emu "$tool_bin" "$@"; }
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 fails=0
 expect() {  # expect CODE PATTERN -- args...
   local code=$1 pattern=$2; shift 3
-  "$rt" "$@" > "$tmp/out" 2> "$tmp/err"; local rc=$?
+  rt "$@" > "$tmp/out" 2> "$tmp/err"; local rc=$?
   if [ $rc -ne "$code" ]; then echo "FAIL: hrp2-rt $* exited $rc, expected $code"; cat "$tmp/err"; fails=$((fails + 1)); return; fi
   if ! grep -qE -- "$pattern" "$tmp/out" "$tmp/err"; then echo "FAIL: hrp2-rt $*: no '$pattern' in output"; cat "$tmp/out" "$tmp/err"; fails=$((fails + 1)); return; fi
   if [ "$code" -ne 0 ] && [ "$(wc -l < "$tmp/err")" -ne 1 ]; then echo "FAIL: hrp2-rt $*: error is not one line:"; cat "$tmp/err"; fails=$((fails + 1)); fi
@@ -32,14 +35,14 @@ expect 0 "RTSUMMARY ticks=1000 .*mode=tracking" -- --clock=lockstep --duration=5
 
 # A replayed file is tracked, holds once it runs out (exhausted at 1.43 s),
 # damps when its last policy is 2 s old (2.95 s), and loops on request.
-"$tool" wave "$tmp/wave.pol" --count 20 --rate 20 > /dev/null || { echo "FAIL: hrp2-policy wave"; fails=$((fails + 1)); }
+tool wave "$tmp/wave.pol" --count 20 --rate 20 > /dev/null || { echo "FAIL: hrp2-policy wave"; fails=$((fails + 1)); }
 expect 0 "policies accepted 20, rejected none" -- --clock=lockstep --duration=0.99 --policy=file:"$tmp/wave.pol" -q
 expect 0 "RTSUMMARY .*accepted=20 .*mode=hold" -- --clock=lockstep --duration=2.5 --policy=file:"$tmp/wave.pol" -q
 expect 0 "RTSUMMARY .*accepted=20 .*mode=damping" -- --clock=lockstep --duration=3 --policy=file:"$tmp/wave.pol" -q
 expect 0 "RTSUMMARY .*accepted=60 .*mode=tracking" -- --clock=lockstep --duration=2.99 --policy=file:"$tmp/wave.pol",loop -q
 
 # SIGTERM ends a wall-clock run with its summary and exit 0.
-"$rt" --policy=wave --no-rt --no-mlock -q > "$tmp/out" 2>&1 &
+$emu "$rt_bin" --policy=wave --no-rt --no-mlock -q > "$tmp/out" 2>&1 &
 pid=$!
 sleep 1.5
 kill -TERM $pid
