@@ -29,7 +29,7 @@ std::string_view toString(RuntimeMode m) noexcept;
 
 struct RobotStateMsg {
   std::uint32_t schema_version = kSchemaVersion;
-  std::uint64_t seq = 0;               // tick counter of the runtime
+  std::uint64_t seq = 0;               // runtime tick + 1 (0: no state yet)
   std::int64_t stamp_ns = 0;           // measurement time (runtime clock)
   std::array<double, kNq> q{};         // base from the HAL where it has one, else x*
   std::array<double, kNv> v{};

@@ -26,7 +26,8 @@ add_library(hrp2_runtime
   policy_receiver.cpp
   state_publisher.cpp
   runtime.cpp
-  policy_sources.cpp)
+  policy_sources.cpp
+  lockstep_cadence.cpp)
 target_include_directories(hrp2_runtime PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hrp2_runtime PUBLIC hrp2_rtcore hrp2_hal hrp2_policy)
 hrp2_target_defaults(hrp2_runtime)

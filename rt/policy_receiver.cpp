@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "policy/resample.h"
+#include "rt/lockstep_cadence.h"
 
 namespace hrp2::rt {
 
@@ -93,6 +94,7 @@ void PolicyReceiver::accept() {
   slot.received_ns = now;
   waitForRtTick();
   plans_.publish();
+  if (cfg_.cadence != nullptr) cfg_.cadence->accepted(incoming_.t_measured_ns);
   std::swap(active_, incoming_);  // swaps buffers: no allocation
   have_active_ = true;
   peer_lost_.store(false, std::memory_order_release);

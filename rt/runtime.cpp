@@ -22,9 +22,16 @@ Runtime::Runtime(Clock& clock, hal::Backend& hal, policy::PolicySource* source, 
       loop_(clock, cfg_.loop),
       mode_(cfg_.mode) {
   cfg_.receiver.period_ns = cfg_.loop.period_ns;
+  auto* sim = dynamic_cast<SimClock*>(&clock_);
+  if (sim != nullptr && source_ != nullptr && cfg_.lockstep_lag_ns > 0) {
+    cadence_ = std::make_unique<LockstepCadence>(cfg_.lockstep_lag_ns, cfg_.loop.period_ns, clock_.nowNs());
+    sim->addGate(cadence_.get());
+    cfg_.receiver.cadence = cadence_.get();
+    cfg_.publisher.cadence = cadence_.get();
+  }
   if (source_ != nullptr) {
     receiver_ = std::make_unique<PolicyReceiver>(clock_, *source_, *plans_, cfg_.receiver, &rt_done_ns_);
-    if (auto* sim = dynamic_cast<SimClock*>(&clock_)) sim->addGate(receiver_.get());
+    if (sim != nullptr) sim->addGate(receiver_.get());
   }
   publisher_ = std::make_unique<StatePublisher>(*ring_, sink, cfg_.publisher, [this](policy::RobotStateMsg& m) {
     m.policies_rejected = receiver_ ? receiver_->rejects().total() : 0;

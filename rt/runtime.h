@@ -21,6 +21,7 @@
 #include "policy/evaluate.h"
 #include "policy/link.h"
 #include "rt/clock.h"
+#include "rt/lockstep_cadence.h"
 #include "rt/periodic_loop.h"
 #include "rt/policy_receiver.h"
 #include "rt/state_publisher.h"
@@ -35,6 +36,9 @@ struct RuntimeConfig {
   WatchdogConfig watchdog;
   ReceiverConfig receiver;                // period is set from loop.period_ns
   PublisherConfig publisher;
+  // Lockstep with a solver over a link (SimClock only): the fixed policy
+  // lag τ of rt/lockstep_cadence.h. 0: off (states every state_every ticks).
+  std::int64_t lockstep_lag_ns = 0;
 };
 
 struct RuntimeStatus {
@@ -90,6 +94,7 @@ class Runtime {
   policy::PolicySource* source_;
   RuntimeConfig cfg_;
   std::unique_ptr<PlanBuffer> plans_;
+  std::unique_ptr<LockstepCadence> cadence_;
   std::unique_ptr<TelemetryRing> ring_;
   std::unique_ptr<PolicyReceiver> receiver_;
   std::unique_ptr<StatePublisher> publisher_;

@@ -1,6 +1,8 @@
 // rt/state_publisher.cpp — draining telemetry to the link and the log.
 #include "rt/state_publisher.h"
 
+#include "rt/lockstep_cadence.h"
+
 #include <pthread.h>
 
 #include <cerrno>
@@ -60,9 +62,11 @@ void StatePublisher::drain() {
   while (ring_.tryPop(r)) {
     any = true;
     if (log_ != nullptr) writeCsv(r);
-    if (sink_ != nullptr && r.tick % static_cast<std::uint64_t>(cfg_.state_every) == 0) {
+    const bool due = cfg_.cadence != nullptr ? cfg_.cadence->shouldPublish(r.stamp_ns)
+                                             : r.tick % static_cast<std::uint64_t>(cfg_.state_every) == 0;
+    if (sink_ != nullptr && due) {
       policy::RobotStateMsg m;
-      m.seq = r.tick;
+      m.seq = r.tick + 1;  // 1-based: 0 means "no state yet"
       m.stamp_ns = r.stamp_ns;
       m.q = r.q;
       m.v = r.v;

@@ -20,9 +20,12 @@
 
 namespace hrp2::rt {
 
+class LockstepCadence;
+
 struct PublisherConfig {
   int state_every = 1;     // publish one state per this many ticks
   std::string log_path;    // CSV of every tick; empty: none
+  LockstepCadence* cadence = nullptr;  // lockstep with a solver: publish at its instants only
 };
 
 class StatePublisher {

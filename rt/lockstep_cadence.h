@@ -1,0 +1,55 @@
+// rt/lockstep_cadence.h — lockstep with a solver in another thread or process.
+//
+// Owns the protocol that makes a simulated-time run with a real solver
+// repeat exactly, whatever the machine's load (the paper's section II-E
+// timing, with the lag τ fixed):
+//   - the runtime publishes a state only at measurement instants: the first
+//     tick t_0, then t_{i+1} = the first tick at or after t_i + τ;
+//   - the tick at t_{i+1} runs only once the policy computed from t_i is
+//     accepted, and no tick after t_{i+1} runs before t_{i+1} was published
+//     (this is a TimeGate on the SimClock);
+// so the solver always sees exactly the states t_0, t_1, ... and its policy
+// for t_i is in force from the tick at t_i + τ, as on the robot with a lag
+// of τ (rounded up to the control period). The publisher thread asks shouldPublish(); the receiver reports
+// accepted(); the RT thread's clock asks allows(). All lock-free.
+#pragma once
+
+#include <atomic>
+#include <climits>
+#include <cstdint>
+
+#include "rt/clock.h"
+
+namespace hrp2::rt {
+
+class LockstepCadence final : public TimeGate {
+ public:
+  // `start_ns`: the clock when the loop starts (its first tick is start + period).
+  LockstepCadence(std::int64_t lag_ns, std::int64_t period_ns, std::int64_t start_ns)
+      : lag_ns_(lag_ns), period_ns_(period_ns), first_tick_ns_(start_ns + period_ns) {}
+
+  // Publisher thread: true when the state stamped `stamp_ns` is the next
+  // measurement instant (and then it becomes the outstanding request).
+  bool shouldPublish(std::int64_t stamp_ns) noexcept;
+  // Receiver thread: a policy computed from the measurement at t_measured_ns was accepted.
+  void accepted(std::int64_t t_measured_ns) noexcept;
+  // RT thread (SimClock): may simulated time move to t_ns?
+  bool allows(std::int64_t t_ns) const noexcept override;
+
+  std::int64_t lagNs() const noexcept { return lag_ns_; }
+  std::int64_t requestNs() const noexcept { return request_ns_.load(std::memory_order_acquire); }
+  // The measurement instant after `request`: the first tick at or after request + lag.
+  std::int64_t nextInstant(std::int64_t request_ns) const noexcept {
+    const std::int64_t k = (lag_ns_ + period_ns_ - 1) / period_ns_;
+    return request_ns + (k < 1 ? 1 : k) * period_ns_;
+  }
+  std::uint64_t requests() const noexcept { return requests_.load(std::memory_order_relaxed); }
+
+ private:
+  const std::int64_t lag_ns_, period_ns_, first_tick_ns_;
+  std::atomic<std::int64_t> request_ns_{INT64_MIN};  // the outstanding measurement instant
+  std::atomic<bool> answered_{true};
+  std::atomic<std::uint64_t> requests_{0};
+};
+
+}  // namespace hrp2::rt
