@@ -1,0 +1,67 @@
+// offboard/sysid/record.cpp — the excitation loop over the HAL.
+#include "offboard/sysid/record.h"
+
+#include <cmath>
+
+namespace hrp2::sysid {
+
+Expected<SysidLog> record(hal::Backend& backend, rt::Clock& clock, const Excitation& excitation,
+                          const RecordOptions& options) {
+  if (options.period_ns <= 0) return makeError("sysid: control period must be positive");
+  if (backend.state() == hal::Lifecycle::kUnconfigured) {
+    if (Status st = backend.configure(); !st) return st.error();
+  }
+  if (backend.state() == hal::Lifecycle::kInactive) {
+    if (Status st = backend.activate(); !st) return st.error();
+  }
+  if (backend.state() != hal::Lifecycle::kActive) {
+    return makeError("sysid: backend " + std::string(backend.name()) + " is " + std::string(hal::toString(backend.state())));
+  }
+  const double period_s = static_cast<double>(options.period_ns) * 1e-9;
+  const double total = options.lead_in_s + excitation.duration() + 0.1;
+  const auto ticks = static_cast<std::size_t>(std::ceil(total / period_s));
+
+  // Every joint is logged, the held ones too: identification replays all
+  // commands.
+  SysidLog log;
+  for (auto& s : log.joint) {
+    s.has_u = s.has_q = true;
+    s.has_qd = options.log_velocity;
+    s.u.reserve(ticks);
+    s.q.reserve(ticks);
+    if (options.log_velocity) s.qd.reserve(ticks);
+  }
+  log.t.reserve(ticks);
+
+  hal::SensorFrame frame;
+  hal::JointCommand cmd;
+  std::int64_t deadline = clock.nowNs();
+  std::int64_t stamp0 = -1;
+  for (std::size_t k = 0; k < ticks; ++k) {
+    deadline += options.period_ns;
+    clock.sleepUntil(deadline);
+    if (backend.read(frame) != hal::IoStatus::kOk) {
+      const auto& f = backend.fault();
+      return makeError("sysid: reading " + std::string(backend.name()) + " failed at t = " + std::to_string(k * period_s) +
+                       " s (" + std::string(hal::toString(f.cause)) + ": " + f.detail + ")");
+    }
+    if (stamp0 < 0) stamp0 = frame.stamp_ns;
+    const double t = static_cast<double>(frame.stamp_ns - stamp0) * 1e-9;
+    excitation.targets(t - options.lead_in_s, cmd.q);
+    if (backend.write(cmd) != hal::IoStatus::kOk) {
+      return makeError("sysid: writing to " + std::string(backend.name()) + " failed at t = " + std::to_string(t) + " s");
+    }
+    if (!log.t.empty() && t <= log.t.back()) continue;  // no new measurement (wall clock): no row
+    log.t.push_back(t);
+    for (std::size_t j = 0; j < log.joint.size(); ++j) {
+      JointSeries& s = log.joint[j];
+      s.u.push_back(cmd.q[j]);
+      s.q.push_back(frame.joints.q[j]);
+      if (s.has_qd) s.qd.push_back(frame.joints.qd[j]);
+    }
+  }
+  (void)backend.deactivate();
+  return log;
+}
+
+}  // namespace hrp2::sysid
