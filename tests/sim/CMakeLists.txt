@@ -15,3 +15,17 @@ if(TARGET hrp2-rt)
     set_tests_properties(sim_hrp2_rt_${clock}_60s PROPERTIES LABELS sim TIMEOUT 240)
   endforeach()
 endif()
+
+# The speed figure (make bench): RESULT sim-speed ...
+if(HRP2_BENCH)
+  find_program(MUJOCO_TESTSPEED mujoco-testspeed)
+  if(NOT MUJOCO_TESTSPEED)
+    set(MUJOCO_TESTSPEED mujoco-testspeed)
+  endif()
+  add_executable(sim_speed_bench sim_speed_bench.cpp)
+  target_link_libraries(sim_speed_bench PRIVATE hrp2_sim_backend CLI11::CLI11)
+  target_compile_definitions(sim_speed_bench PRIVATE HRP2_MUJOCO_TESTSPEED="${MUJOCO_TESTSPEED}")
+  hrp2_target_defaults(sim_speed_bench)
+  # GCC 12 reports a false -Wnull-dereference inside CLI11's split() here.
+  target_compile_options(sim_speed_bench PRIVATE -Wno-null-dereference)
+endif()
