@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -34,7 +35,10 @@ inline MasterOptions rigOptions() {
 
 class Rig {
  public:
-  explicit Rig(const MasterOptions& o = rigOptions(), const vdrive::VirtualBusOptions& vo = {}) : opt_(o) {
+  // Optionally wraps each master-side transport (e.g. to record the bus).
+  using Wrap = std::function<std::unique_ptr<FrameTransport>(std::unique_ptr<FrameTransport>, int bus)>;
+  explicit Rig(const MasterOptions& o = rigOptions(), const vdrive::VirtualBusOptions& vo = {}, Wrap wrap = {})
+      : opt_(o) {
     auto layout = layoutFromDescription();
     EXPECT_TRUE(layout.ok());
     layout_ = layout.value();
@@ -42,7 +46,7 @@ class Rig {
     for (int b = 0; b < layout_.num_buses; ++b) {
       auto p = SeqpacketTransport::pair("sp" + std::to_string(b));
       EXPECT_TRUE(p.ok());
-      ends.push_back(std::move(p->first));
+      ends.push_back(wrap ? wrap(std::move(p->first), b) : std::move(p->first));
       buses_.push_back(std::make_unique<vdrive::VirtualBus>(b, std::move(p->second), layout_, vo));
     }
     std::vector<vdrive::VirtualBus*> raw;

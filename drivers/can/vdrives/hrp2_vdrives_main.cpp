@@ -82,7 +82,8 @@ int main(int argc, char** argv) {
   app.add_option("--tau", tau, "first-order position lag of each joint [s]");
   app.add_option("--start", start, "half-sitting | zero");
   app.add_option("--duration", duration, "exit after this many seconds (0: until a signal)");
-  app.add_option("--fault", faults, "JOINT:KIND[:CODE]@SYNC, repeatable");
+  // One value per --fault, so the bus names after it stay positional.
+  app.add_option("--fault", faults, "JOINT:KIND[:CODE]@SYNC, repeatable")->allow_extra_args(false);
   app.add_option("--accept-timeout", accept_timeout_ms, "unix: wait this long for the master [ms]");
   CLI11_PARSE(app, argc, argv);
 
