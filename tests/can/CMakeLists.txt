@@ -40,3 +40,10 @@ if(NOT CMAKE_CROSSCOMPILING)
       ${CMAKE_CURRENT_BINARY_DIR}/vcan-vm)
   set_tests_properties(can_vcan_qemu PROPERTIES LABELS vcan SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
+
+# hrp2-can-bench: per-tick driver time and frames per cycle (make bench).
+if(HRP2_BENCH)
+  add_executable(hrp2-can-bench can_tick_bench.cpp)
+  target_link_libraries(hrp2-can-bench PRIVATE hrp2_can_vdrives GTest::gtest)
+  hrp2_target_defaults(hrp2-can-bench)
+endif()
