@@ -8,7 +8,8 @@
 //                       with CAN_RAW_ERR_FILTER, SO_TIMESTAMPNS, O_NONBLOCK;
 //   SeqpacketTransport  an AF_UNIX SOCK_SEQPACKET socket (a socketpair for
 //                       in-process tests, or a named socket to hrp2-vdrives),
-//                       which keeps each 16-byte frame one record.
+//                       which keeps each 16-byte frame one record (stamps
+//                       when the kernel gives them: qemu-user does not).
 // send() and receive() are RT-safe: one non-blocking syscall, no allocation,
 // no printing; a failure is a value and its errno is kept for the caller.
 // Opening, naming and waiting are non-RT.
@@ -47,6 +48,8 @@ class FrameTransport {
   // stamp_ns: the kernel's receive time (CLOCK_REALTIME) or 0 when none.
   virtual IoResult receive(can_frame& frame, std::int64_t& stamp_ns) noexcept = 0;
   int lastErrno() const noexcept { return last_errno_; }
+  // Whether receive() delivers kernel stamps (SO_TIMESTAMPNS took).
+  bool timestamps() const noexcept { return timestamps_; }
 
   // Non-RT.
   const std::string& name() const noexcept { return name_; }
@@ -64,6 +67,7 @@ class FrameTransport {
   int fd_ = -1;
   std::string name_;
   int last_errno_ = 0;
+  bool timestamps_ = false;
 };
 
 // Receive filter entry: a frame passes when (id & mask) == (can_id & mask).

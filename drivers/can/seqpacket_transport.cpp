@@ -17,17 +17,17 @@ Error sysError(std::string_view what, std::string_view name, int err) {
   return makeError("can: " + std::string(name) + ": " + std::string(what) + " failed: " + std::strerror(err));
 }
 
-Status prepare(int fd, std::string_view name) {
+// Returns whether receive stamps are on. They are informational on this
+// transport, so a kernel (or qemu-user) without SO_TIMESTAMPNS is no error.
+bool prepare(int fd) {
   const int on = 1;
-  if (::setsockopt(fd, SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof on) < 0) {
-    return sysError("setsockopt(SO_TIMESTAMPNS)", name, errno);
-  }
+  const bool stamps = ::setsockopt(fd, SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof on) == 0;
   // A SEQPACKET record of 16 bytes costs about 1 KiB of buffer: leave room
   // for several cycles of a full bus.
   const int buf = 1 << 20;
   (void)::setsockopt(fd, SOL_SOCKET, SO_SNDBUF, &buf, sizeof buf);
   (void)::setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &buf, sizeof buf);
-  return Status::Ok();
+  return stamps;
 }
 
 Expected<sockaddr_un> unixAddress(std::string_view path) {
@@ -43,11 +43,10 @@ Expected<sockaddr_un> unixAddress(std::string_view path) {
 }  // namespace
 
 Expected<std::unique_ptr<FrameTransport>> SeqpacketTransport::adopt(int fd, std::string name) {
-  if (Status st = prepare(fd, name); !st) {
-    ::close(fd);
-    return st.error();
-  }
-  return std::unique_ptr<FrameTransport>(new SeqpacketTransport(fd, std::move(name)));
+  const bool stamps = prepare(fd);
+  auto t = std::unique_ptr<SeqpacketTransport>(new SeqpacketTransport(fd, std::move(name)));
+  t->timestamps_ = stamps;
+  return std::unique_ptr<FrameTransport>(std::move(t));
 }
 
 Expected<std::pair<std::unique_ptr<FrameTransport>, std::unique_ptr<FrameTransport>>> SeqpacketTransport::pair(

@@ -66,7 +66,9 @@ Expected<std::unique_ptr<FrameTransport>> SocketCanTransport::open(std::string_v
   addr.can_family = AF_CAN;
   addr.can_ifindex = ifr.ifr_ifindex;
   if (::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) < 0) return fail("bind");
-  return std::unique_ptr<FrameTransport>(new SocketCanTransport(fd, std::string(iface)));
+  auto t = std::unique_ptr<SocketCanTransport>(new SocketCanTransport(fd, std::string(iface)));
+  t->timestamps_ = true;
+  return std::unique_ptr<FrameTransport>(std::move(t));
 }
 
 IoResult SocketCanTransport::send(const can_frame& frame) noexcept { return sendRecord(frame); }

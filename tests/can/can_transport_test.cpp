@@ -29,7 +29,11 @@ TEST(SeqpacketTransport, CarriesFramesWithStampsAndNeverBlocks) {
   EXPECT_EQ(f.can_id, out.can_id);
   EXPECT_EQ(f.len, 8);
   EXPECT_EQ(std::memcmp(f.data, out.data, 8), 0);
-  EXPECT_GT(stamp, 0);  // SO_TIMESTAMPNS
+#if !HRP2_UNDER_QEMU_USER  // qemu-user does not emulate SO_TIMESTAMPNS
+  EXPECT_TRUE(b->timestamps());
+#endif
+  if (b->timestamps()) EXPECT_GT(stamp, 0);  // SO_TIMESTAMPNS
+  else EXPECT_EQ(stamp, 0);
   ASSERT_EQ(b->receive(f, stamp), IoResult::kOk);
   EXPECT_EQ(f.can_id, co::kSync);  // order and record boundaries kept
   EXPECT_EQ(f.len, 0);
