@@ -14,6 +14,13 @@ hrp2_add_gtest(can_master_test
   LIBS hrp2_can_backend
   LABEL can
   TIMEOUT 300)
+hrp2_add_gtest(can_vdrives_process_test
+  SOURCES vdrives_process_test.cpp
+  LIBS hrp2_can_backend
+  LABEL can)
+target_compile_definitions(can_vdrives_process_test PRIVATE HRP2_VDRIVES_PATH="$<TARGET_FILE:hrp2-vdrives>"
+  HRP2_UNDER_QEMU_USER=$<BOOL:${CMAKE_CROSSCOMPILING}>)
+add_dependencies(can_vdrives_process_test hrp2-vdrives)
 hrp2_add_gtest(can_alloc_test
   SOURCES can_alloc_test.cpp ${HRP2_ALLOC_INTERPOSER}
   LIBS hrp2_can_backend
