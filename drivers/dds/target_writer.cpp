@@ -1,0 +1,39 @@
+// drivers/dds/target_writer.cpp — the target writer.
+#include "drivers/dds/target_writer.h"
+
+#include "drivers/dds/message_codec.h"
+#include "drivers/dds/qos.h"
+
+namespace hrp2::dds {
+
+Expected<std::unique_ptr<DdsTargetWriter>> DdsTargetWriter::create(const DdsOptions& options) {
+  DdsOptions o = options;
+  if (o.identity.empty()) o.identity = "operator";
+  auto p = Participant::create(o);
+  if (!p) return p.error();
+  std::unique_ptr<DdsTargetWriter> w(new DdsTargetWriter(std::move(*p)));
+  auto tp = w->pp_->typedTopic(Topic::kTarget);
+  if (!tp) return tp.error();
+  dds_qos_t* q = writerQos(Topic::kTarget, o);
+  w->writer_ = dds_create_writer(w->pp_->handle(), *tp, q, nullptr);
+  dds_delete_qos(q);
+  if (w->writer_ < 0) return makeError(ddsError("dds link: writer of rt/hrp2/target", w->writer_));
+  return w;
+}
+
+DdsTargetWriter::~DdsTargetWriter() {
+  if (writer_ > 0) dds_delete(writer_);
+}
+
+bool DdsTargetWriter::send(const policy::TargetMsg& target) {
+  wire::Target w;
+  encodeTarget(target, w);
+  return dds_write(writer_, &w) == DDS_RETCODE_OK;
+}
+
+bool DdsTargetWriter::solverMatched() const {
+  dds_publication_matched_status_t st{};
+  return dds_get_publication_matched_status(writer_, &st) == DDS_RETCODE_OK && st.current_count > 0;
+}
+
+}  // namespace hrp2::dds

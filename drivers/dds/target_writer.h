@@ -1,0 +1,29 @@
+// drivers/dds/target_writer.h — publishing end-effector targets (operator side).
+//
+// Owns the writer an operator tool (or a test) uses to send TargetMsg to the
+// solver on "rt/hrp2/target": reliable and transient-local, so a solver that
+// starts later still receives the last target.
+#pragma once
+
+#include <memory>
+
+#include "drivers/dds/options.h"
+#include "drivers/dds/participant.h"
+#include "policy/messages.h"
+
+namespace hrp2::dds {
+
+class DdsTargetWriter {
+ public:
+  static Expected<std::unique_ptr<DdsTargetWriter>> create(const DdsOptions& options);
+  ~DdsTargetWriter();
+  bool send(const policy::TargetMsg& target);
+  bool solverMatched() const;
+
+ private:
+  explicit DdsTargetWriter(std::shared_ptr<Participant> p) : pp_(std::move(p)) {}
+  std::shared_ptr<Participant> pp_;
+  dds_entity_t writer_ = 0;
+};
+
+}  // namespace hrp2::dds
