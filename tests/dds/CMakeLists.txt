@@ -10,3 +10,9 @@ hrp2_add_gtest(dds_link_test
   LIBS hrp2_dds
   LABEL dds)
 target_compile_definitions(dds_link_test PRIVATE ${_dds_defs})
+
+hrp2_add_gtest(dds_codec_test
+  SOURCES codec_test.cpp
+  LIBS hrp2_dds
+  LABEL dds)
+target_compile_definitions(dds_codec_test PRIVATE ${_dds_defs})
