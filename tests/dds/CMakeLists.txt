@@ -16,3 +16,17 @@ hrp2_add_gtest(dds_codec_test
   LIBS hrp2_dds
   LABEL dds)
 target_compile_definitions(dds_codec_test PRIVATE ${_dds_defs})
+
+# The other process of the two-process tests (and of the security test).
+add_executable(dds_peer dds_peer.cpp)
+target_link_libraries(dds_peer PRIVATE hrp2_dds)
+target_compile_definitions(dds_peer PRIVATE ${_dds_defs})
+hrp2_target_defaults(dds_peer)
+
+hrp2_add_gtest(dds_two_process_test
+  SOURCES two_process_test.cpp
+  LIBS hrp2_dds
+  LABEL dds
+  TIMEOUT 180)
+target_compile_definitions(dds_two_process_test PRIVATE ${_dds_defs} HRP2_DDS_PEER="$<TARGET_FILE:dds_peer>")
+add_dependencies(dds_two_process_test dds_peer)
