@@ -30,3 +30,9 @@ hrp2_add_gtest(dds_two_process_test
   TIMEOUT 180)
 target_compile_definitions(dds_two_process_test PRIVATE ${_dds_defs} HRP2_DDS_PEER="$<TARGET_FILE:dds_peer>")
 add_dependencies(dds_two_process_test dds_peer)
+
+# The latency benchmark (make bench): build/tests/dds/hrp2-dds-bench.
+add_executable(hrp2-dds-bench latency_bench.cpp)
+target_link_libraries(hrp2-dds-bench PRIVATE hrp2_dds)
+target_compile_definitions(hrp2-dds-bench PRIVATE ${_dds_defs})
+hrp2_target_defaults(hrp2-dds-bench)
