@@ -36,3 +36,13 @@ add_executable(hrp2-dds-bench latency_bench.cpp)
 target_link_libraries(hrp2-dds-bench PRIVATE hrp2_dds)
 target_compile_definitions(hrp2-dds-bench PRIVATE ${_dds_defs})
 hrp2_target_defaults(hrp2-dds-bench)
+
+# DDS Security: the PKI is made at test time into this build folder.
+hrp2_add_gtest(dds_security_test
+  SOURCES security_test.cpp
+  LIBS hrp2_dds
+  LABEL dds
+  TIMEOUT 240)
+target_compile_definitions(dds_security_test PRIVATE ${_dds_defs} HRP2_DDS_PEER="$<TARGET_FILE:dds_peer>"
+  HRP2_DDS_TEST_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}")
+add_dependencies(dds_security_test dds_peer)

@@ -6,6 +6,7 @@
 //   inject DOMAIN                    raw-publish the bad-policy script (inject_script.h),
 //                                    one message per robot acknowledgement
 //   inject-state DOMAIN              raw-publish wrong-version, malformed and good states
+//   rogue DOMAIN SEQ0                only a policy writer: publish every 20 ms until killed
 // Options after the role arguments: --security DIR --identity NAME
 // Exit status: 0 done, 2 bad usage, 3 the link could not be created
 // (e.g. refused by DDS Security), 4 timed out waiting for the robot.
@@ -15,6 +16,7 @@
 #include <thread>
 
 #include "drivers/dds/dds_link.h"
+#include "drivers/dds/policy_codec.h"
 #include "drivers/dds/qos.h"
 #include "drivers/dds/raw_cdr_type.h"
 #include "tests/dds/dds_test_util.h"
@@ -106,6 +108,33 @@ int runInject(const DdsOptions& o) {
   return 0;
 }
 
+int runRogue(const DdsOptions& o, std::uint64_t seq0) {
+  auto p = Participant::create(o);
+  if (!p) {
+    std::fprintf(stderr, "dds_peer rogue: %s\n", p.error().message.c_str());
+    return 3;
+  }
+  auto tp = (*p)->typedTopic(Topic::kPolicy);
+  if (!tp) {
+    std::fprintf(stderr, "dds_peer rogue: %s\n", tp.error().message.c_str());
+    return 3;
+  }
+  dds_qos_t* q = writerQos(Topic::kPolicy, o);
+  const dds_entity_t w = dds_create_writer((*p)->handle(), *tp, q, nullptr);
+  dds_delete_qos(q);
+  if (w < 0) {
+    std::fprintf(stderr, "dds_peer rogue: policy writer: %s\n", dds_strretcode(w));
+    return 3;
+  }
+  for (std::uint64_t i = 0;; ++i) {
+    const policy::Policy pol = policy::testing::makeWavePolicy(rt::monotonicNowNs(), seq0 + i);
+    wire::Policy wp;
+    policyWireView(pol, wp);
+    (void)dds_write(w, &wp);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
 int runInjectState(const DdsOptions& o) {
   auto w = rawWriter(o, Topic::kState);
   if (!w) return 3;
@@ -142,5 +171,6 @@ int main(int argc, char** argv) {
   if (role == "solver" && argc >= 6) return runSolver(o, std::stoull(argv[3]), argv[4], std::stol(argv[5]));
   if (role == "inject") return runInject(o);
   if (role == "inject-state") return runInjectState(o);
+  if (role == "rogue" && argc >= 4) return runRogue(o, std::stoull(argv[3]));
   return 2;
 }
