@@ -13,8 +13,11 @@ set(HRP2_IDL_FILES
   ${HRP2_IDL_DIR}/heartbeat.idl)
 idlc_generate(TARGET hrp2_dds_idl_gen FILES ${HRP2_IDL_FILES} INCLUDES ${HRP2_IDL_DIR} WARNINGS no-implicit-extensibility)
 
+# PRIVATE: the generated sources are compiled here once, not again in every
+# target that links the link.
 add_library(hrp2_dds_idl STATIC)
-target_link_libraries(hrp2_dds_idl PUBLIC hrp2_dds_idl_gen CycloneDDS::ddsc)
+target_link_libraries(hrp2_dds_idl PRIVATE hrp2_dds_idl_gen PUBLIC CycloneDDS::ddsc)
+target_include_directories(hrp2_dds_idl PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 
 add_library(hrp2_dds
   cdr_reader.cpp

@@ -88,14 +88,19 @@ TEST(DdsLink, DecodingIntoAReservedPolicyKeepsItsStorage) {
     policy::Policy p = policy::testing::makeWavePolicy(rt::monotonicNowNs(), s);
     pr.solver->send(p);
   }
+  // Read until the newest arrives (slow machines: give it time); what came
+  // before it can only be copies of seq 1 still in flight from the match
+  // loop above, never a whole burst.
   std::uint64_t last = 0;
-  int n = 0;
-  while (pr.robot->next(got, 300'000'000).kind == SourceEvent::Kind::kPolicy) {
+  int burst_seen = 0;
+  const auto end = std::chrono::steady_clock::now() + testing::kDiscovery;
+  while (last != 19 && std::chrono::steady_clock::now() < end) {
+    if (pr.robot->next(got, 1'000'000'000).kind != SourceEvent::Kind::kPolicy) continue;
     last = got.seq;
-    ++n;
+    if (got.seq >= 10) ++burst_seen;
   }
   EXPECT_EQ(last, 19u);
-  EXPECT_LT(n, 10);
+  EXPECT_LT(burst_seen, 10);
 }
 
 TEST(DdsLink, StatesReachTheSolverNewestFirst) {

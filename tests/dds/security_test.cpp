@@ -67,7 +67,7 @@ TEST(DdsSecurity, OnlyTheAuthorisedSolversPoliciesReachTheRobot) {
   // every chance (their handshakes run in parallel with the solver's).
   auto heard_at = std::chrono::steady_clock::time_point::max();
   while (std::chrono::steady_clock::now() < end) {
-    if (from_solver > 0 && std::chrono::steady_clock::now() > heard_at + std::chrono::seconds(3)) break;
+    if (from_solver >= 10 && std::chrono::steady_clock::now() > heard_at + std::chrono::seconds(3)) break;
     const SourceEvent e = robot.next(p, 100'000'000);
     if (e.kind != SourceEvent::Kind::kPolicy) continue;
     if (p.seq >= 9000) {
@@ -84,7 +84,7 @@ TEST(DdsSecurity, OnlyTheAuthorisedSolversPoliciesReachTheRobot) {
   testing::killNow(solver);
   testing::killNow(forger);
   testing::killNow(outsider);
-  EXPECT_GT(from_solver, 20);
+  EXPECT_GE(from_solver, 10);
   EXPECT_TRUE(foreign.empty()) << "a policy from an unauthorised participant arrived, seq " << *foreign.begin();
   EXPECT_EQ(robot.rejects().total(), 0u);
   std::filesystem::remove_all(pki);

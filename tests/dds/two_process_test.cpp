@@ -39,8 +39,10 @@ TEST(DdsTwoProcess, RoundTripStateToPolicy) {
   std::int64_t active_meas = 0;
   const auto end = std::chrono::steady_clock::now() + 3 * testing::kDiscovery;
   while (answered < kN && std::chrono::steady_clock::now() < end) {
-    s.seq = static_cast<std::uint64_t>(answered + 1);
-    s.stamp_ns = rt::monotonicNowNs();
+    if (s.seq != static_cast<std::uint64_t>(answered + 1)) {  // a new measurement; republished as is until answered
+      s.seq = static_cast<std::uint64_t>(answered + 1);
+      s.stamp_ns = rt::monotonicNowNs();
+    }
     robot.publish(s);
     // Best-effort state: republish until this state's answer arrives.
     const SourceEvent e = robot.next(p, 50'000'000);
@@ -120,7 +122,10 @@ TEST(DdsTwoProcess, InjectedBadPoliciesAreRefusedWithTheirReasonAndTheGoodOneSta
 }
 
 TEST(DdsTwoProcess, KilledSolverIsLostAndARestartedOneIsHeardAgain) {
-  auto link = makeDdsRobotLink(testing::loopback(domain::kTwoProcessKill));
+  // A deadline a loaded machine (or qemu) keeps while the solver is alive.
+  DdsOptions o = testing::loopback(domain::kTwoProcessKill);
+  o.peer_deadline_ns = 1'000'000'000;
+  auto link = makeDdsRobotLink(o);
   ASSERT_TRUE(link.ok()) << link.error().message;
   DdsRobotLink& robot = **link;
   const std::string dom = std::to_string(domain::kTwoProcessKill);
@@ -136,21 +141,22 @@ TEST(DdsTwoProcess, KilledSolverIsLostAndARestartedOneIsHeardAgain) {
     return got;
   };
   ASSERT_EQ(receive(10), 10);
+  const std::uint64_t lost_before = robot.peerLostEvents();
   testing::killNow(peer);  // SIGKILL: no goodbye on the wire
   // Drain what was in flight, then the loss must be reported.
   SourceEvent e;
   const auto end = std::chrono::steady_clock::now() + testing::kDiscovery;
   do {
-    e = robot.next(p, 1'000'000'000);
+    e = robot.next(p, 5'000'000'000);
   } while (e.kind == SourceEvent::Kind::kPolicy && std::chrono::steady_clock::now() < end);
   EXPECT_EQ(e.kind, SourceEvent::Kind::kPeerLost);
+  EXPECT_EQ(robot.peerLostEvents(), lost_before + 1);
   EXPECT_EQ(robot.next(p, 300'000'000).kind, SourceEvent::Kind::kTimeout);  // nothing after it
   // Restart: policies flow again (the new process counts seq from 500).
   peer = testing::spawn(kPeer, {"solver", dom, "500", "forever", "20"});
   ASSERT_GT(peer, 0);
   ASSERT_GE(receive(5), 5);
   EXPECT_GE(p.seq, 500u);
-  EXPECT_EQ(robot.peerLostEvents(), 1u);
   testing::killNow(peer);
 }
 
