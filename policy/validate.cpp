@@ -65,7 +65,13 @@ Verdict validate(const Policy& p, std::int64_t now_ns, const ValidationLimits& l
   const std::int64_t t_end = p.knot_ns[n - 1];
   if (p.t_apply_ns >= t_end || p.knot_ns[0] >= t_end) return fail(Reject::kStartsAfterEnd);
   if (t_end <= now_ns) return fail(Reject::kEndsInPast);
-  if (active_seq != 0 && (p.seq <= active_seq || p.t_measured_ns < active_measured_ns)) return fail(Reject::kOutOfOrder);
+  // Newer means computed from a later measurement (robot clock), so a
+  // restarted solver whose seq starts again at 1 is not refused; seq only
+  // orders policies computed from the same measurement.
+  if (active_seq != 0 && (p.t_measured_ns < active_measured_ns ||
+                          (p.t_measured_ns == active_measured_ns && p.seq <= active_seq))) {
+    return fail(Reject::kOutOfOrder);
+  }
   if (now_ns - p.t_measured_ns > limits.max_age_ns) return fail(Reject::kStale);
 
   // Commands.

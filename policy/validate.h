@@ -28,7 +28,7 @@ enum class Reject : std::uint8_t {
   kTimesNotIncreasing,
   kStartsAfterEnd,
   kEndsInPast,
-  kOutOfOrder,         // not newer than the active policy (seq / stamp)
+  kOutOfOrder,         // not newer than the active policy (measurement stamp, then seq)
   kStale,              // computed from a measurement older than max_age
   kCommandOutOfRange,
   kGainsAbsurd,

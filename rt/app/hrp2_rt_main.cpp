@@ -42,9 +42,8 @@ int main(int argc, char** argv) {
 
   app.add_option("--hal", hal_spec, "HAL backend NAME[:ARGS]; this build has:\n" + registry.help())->capture_default_str();
   app.add_option("--rate", rate, "RT loop rate in Hz")->check(CLI::Range(1.0, 1000.0))->capture_default_str();
-  app.add_option("--policy", policy_spec, "policy source: none | wave[:amp=,freq=,rate=] | file:PATH[,loop][,lag_ms=] " +
-                                              rt::linkSourceHelp())->capture_default_str();
-  app.add_option("--state", state_spec, "robot-state sink: none " + rt::linkSinkHelp())->capture_default_str();
+  app.add_option("--policy", policy_spec, "policy source: " + rt::policySourceHelp())->capture_default_str();
+  app.add_option("--state", state_spec, "robot-state sink: " + rt::stateSinkHelp())->capture_default_str();
   app.add_option("--state-every", state_every, "publish one state per N ticks")->check(CLI::Range(1, 1000));
   app.add_option("--mode", mode_text, "tracking mode: feedback | feedforward | reference")->capture_default_str();
   app.add_option("--clock", clock_text, "wall (real time) | lockstep (simulated time, as fast as possible)")
@@ -103,24 +102,11 @@ int main(int argc, char** argv) {
   auto backend = registry.create(hal_spec, ctx);
   if (!backend) return fail(3, "HAL: " + backend.error().message);
 
-  std::unique_ptr<policy::PolicySource> source;
-  if (rt::isLinkSpec(policy_spec)) {
-    auto s = rt::makeLinkPolicySource(policy_spec, *clock);
-    if (!s) return fail(3, "policy source: " + s.error().message);
-    source = std::move(s.value());
-  } else {
-    auto s = rt::makeBuiltinPolicySource(policy_spec, *clock);
-    if (!s) return fail(2, "policy source: " + s.error().message);
-    source = std::move(s.value());
-  }
-  std::unique_ptr<policy::StateSink> sink;
-  if (state_spec != "none") {
-    auto s = rt::makeLinkStateSink(state_spec);
-    if (!s) return fail(3, "state sink: " + s.error().message);
-    sink = std::move(s.value());
-  }
+  auto made = rt::makeRobotLinks(policy_spec, state_spec, *clock);
+  if (auto* err = std::get_if<rt::LinkError>(&made)) return fail(err->exit_code, "policy/state: " + err->message);
+  rt::RobotLinks links = std::get<rt::RobotLinks>(std::move(made));
 
-  rt::Runtime runtime(*clock, *backend.value(), source.get(), sink.get(), cfg);
+  rt::Runtime runtime(*clock, *backend.value(), links.source, links.sink, cfg);
   if (Status st = runtime.start(); !st) return fail(3, st.error().message);
   for (const auto& w : runtime.loop().setupReport().warnings) std::fprintf(stderr, "hrp2-rt: warning: %s\n", w.c_str());
   if (!quiet) {
@@ -150,6 +136,7 @@ int main(int argc, char** argv) {
       next_status += static_cast<std::int64_t>(status_every * 1e9);
     }
   }
+  links.close();
   runtime.stop();
   const rt::RuntimeStatus s = runtime.status();
   const double seconds = static_cast<double>(clock->nowNs() - t_begin) * 1e-9;

@@ -1,11 +1,14 @@
 // rt/app/link_factory.h — what hrp2-rt links to, chosen at build time.
 //
-// Owns the table of HAL backends and link-backed policy sources / state
-// sinks this build of hrp2-rt has: the built-in `model` backend always; the
-// MuJoCo `sim` backend when the offboard half is built; the SocketCAN `can`
-// backend when HRP2_WITH_CAN; DDS sources and sinks when HRP2_WITH_DDS.
+// Owns the table of HAL backends and of policy sources / state sinks this
+// build of hrp2-rt has: the built-in `model` backend always; the MuJoCo
+// `sim` backend when the offboard half is built; the SocketCAN `can`
+// backend when HRP2_WITH_CAN; the DDS link when HRP2_WITH_DDS. With DDS,
+// `--policy=dds[:...]` and `--state=dds` share one participant.
 #pragma once
 
+#include <functional>
+#include <variant>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -19,10 +22,21 @@ namespace hrp2::rt {
 
 void registerBuiltinBackends(hal::Registry& registry);
 
-bool isLinkSpec(std::string_view policy_spec);
-std::string linkSourceHelp();
-std::string linkSinkHelp();
-Expected<std::unique_ptr<policy::PolicySource>> makeLinkPolicySource(std::string_view spec, Clock& clock);
-Expected<std::unique_ptr<policy::StateSink>> makeLinkStateSink(std::string_view spec);
+struct RobotLinks {
+  std::shared_ptr<void> owner;            // keeps the objects below alive
+  policy::PolicySource* source = nullptr; // null: no policies
+  policy::StateSink* sink = nullptr;      // null: no state output
+  std::function<void()> close;            // wakes blocked link calls at shutdown
+};
+
+std::string policySourceHelp();
+std::string stateSinkHelp();
+// Exit-code class of a failure: 2 for a malformed spec, 3 for one that could not start.
+struct LinkError {
+  int exit_code;
+  std::string message;
+};
+std::variant<RobotLinks, LinkError> makeRobotLinks(std::string_view policy_spec, std::string_view state_spec,
+                                                   Clock& clock);
 
 }  // namespace hrp2::rt

@@ -58,7 +58,11 @@ INSTANTIATE_TEST_SUITE_P(
                for (auto& tk : p.knot_ns) tk -= 2'000'000'000LL;
                p.t_apply_ns -= 2'000'000'000LL;
              }},
-        Case{"old_seq", hp::Reject::kOutOfOrder, [](hp::Policy& p) { p.seq = 6; }},
+        Case{"replayed", hp::Reject::kOutOfOrder,
+             [](hp::Policy& p) {  // same measurement as the active one, not a later seq
+               p.seq = 6;
+               p.t_measured_ns = kT0 - 50'000'000;
+             }},
         Case{"old_stamp", hp::Reject::kOutOfOrder, [](hp::Policy& p) { p.t_measured_ns = kT0 - 60'000'000; }},
         Case{"u_range", hp::Reject::kCommandOutOfRange, [](hp::Policy& p) { p.uAt(2)[3] = 3.0; }},
         Case{"q_range", hp::Reject::kCommandOutOfRange, [](hp::Policy& p) { p.qAt(2)[7 + 3] = -0.5; }},
@@ -71,6 +75,11 @@ INSTANTIATE_TEST_SUITE_P(
              }},
         Case{"gains", hp::Reject::kGainsAbsurd, [](hp::Policy& p) { p.K[77] = 1e9; }}),
     [](const ::testing::TestParamInfo<Case>& tpi) { return std::string(tpi.param.name); });
+
+TEST(Validate, RestartedSolverWithLowSeqButNewerMeasurementPasses) {
+  auto p = hp::testing::makeWavePolicy(kT0, 1);
+  EXPECT_TRUE(hp::validate(p, kT0 + 1'000'000, {}, 900, kT0 - 50'000'000).ok());
+}
 
 TEST(Validate, StaleMeasurement) {
   auto p = hp::testing::makeWavePolicy(kT0, 7);
