@@ -34,13 +34,14 @@ test-unit: build
 
 test: test-unit test-tsan cross
 
-# Onboard-only tree with -fsanitize=thread: the lock-free primitives and the
-# runtime's threads. Cyclone and MuJoCo are not instrumented, so they are out.
+# Onboard-only tree with -fsanitize=thread: the lock-free primitives, the
+# runtime's threads and the CAN master. Cyclone and MuJoCo are not
+# instrumented (false reports), so DDS and the offboard half are out.
 test-tsan: deps
-	@cmake -S . -B build-tsan -DHRP2_SANITIZE=thread -DHRP2_OFFBOARD=OFF -DHRP2_WITH_DDS=OFF \
-	  -DHRP2_WITH_CAN=OFF -DHRP2_BENCH=OFF > build-tsan.configure.log 2>&1 || { cat build-tsan.configure.log; exit 1; }
+	@cmake -S . -B build-tsan -DHRP2_SANITIZE=thread -DHRP2_OFFBOARD=OFF -DHRP2_WITH_DDS=OFF -DHRP2_WITH_CAN=ON \
+	  -DHRP2_BENCH=OFF > build-tsan.configure.log 2>&1 || { cat build-tsan.configure.log; exit 1; }
 	@cmake --build build-tsan -j $(JOBS)
-	cd build-tsan && TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" ctest -j $(JOBS) $(CTEST_FLAGS) -L 'rt|runtime|policy'
+	cd build-tsan && TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" ctest -j $(JOBS) $(CTEST_FLAGS) -L '^(rt|runtime|policy|can)$$'
 
 cross: deps
 	@cmake -S . -B build-aarch64 -DCMAKE_TOOLCHAIN_FILE=toolchain/aarch64-linux-gnu.cmake \
@@ -53,8 +54,13 @@ cross: deps
 run: build
 	$(BUILD)/rt/app/hrp2-rt --hal=sim:mode=wall --policy=wave --duration=$(RUN_SECONDS)
 
+# Each benchmark prints its own RESULT lines (see README.md, Figures).
 bench: build
 	$(BUILD)/tests/bench/rt_bench
+	$(BUILD)/tests/can/hrp2-can-bench
+	$(BUILD)/tests/dds/hrp2-dds-bench
+	$(BUILD)/tests/sim/sim_speed_bench
+	$(BUILD)/offboard/sysid/hrp2-sysid check
 
 jitter: build
 	bash tests/jitter/jitter.sh $(BUILD)/rt/app/hrp2-rt --seconds $(JITTER_SECONDS)

@@ -11,6 +11,9 @@ namespace {
 namespace ag = rt::alloc_guard;
 
 TEST(CanRtPath, NoAllocationInReadOrWriteAfterWarmUp) {
+#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "sanitizer build: the allocation interposer is not linked";
+#endif
   ASSERT_TRUE(ag::interposed()) << "the allocation interposer is not linked: nothing would be measured";
   test::Rig rig;
   rig.bringUp();
