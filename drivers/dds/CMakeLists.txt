@@ -38,3 +38,8 @@ hrp2_target_defaults(hrp2_dds)
 # Where tests and tools find the shipped configs and the PKI script.
 set(HRP2_DDS_CONFIG_DIR ${CMAKE_CURRENT_SOURCE_DIR}/config CACHE INTERNAL "")
 set(HRP2_DDS_SECURITY_DIR ${CMAKE_CURRENT_SOURCE_DIR}/security CACHE INTERNAL "")
+
+# hrp2-target: the operator's keyboard "3D mouse" (needs no MuJoCo).
+add_executable(hrp2-target app/hrp2_target_main.cpp)
+target_link_libraries(hrp2-target PRIVATE hrp2_dds CLI11::CLI11)
+hrp2_target_defaults(hrp2-target)
