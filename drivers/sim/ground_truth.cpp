@@ -12,7 +12,7 @@ constexpr const char* kHeader =
     "t,stamp_ns,base_x,base_y,base_z,base_qw,base_qx,base_qy,base_qz,base_vx,base_vy,base_vz,"
     "rsole_fx,rsole_fy,rsole_fz,lsole_fx,lsole_fy,lsole_fz,rhand_contact_n,lhand_contact_n,"
     "rhand_x,rhand_y,rhand_z,lhand_x,lhand_y,lhand_z,rfoot_x,rfoot_y,rfoot_z,lfoot_x,lfoot_y,lfoot_z,"
-    "com_x,com_y,com_z,tilt_rad,fell\n";
+    "com_x,com_y,com_z,tilt_rad,fell,self_penetration_m\n";
 
 double dist(const std::array<double, 3>& a, const std::array<double, 3>& b) {
   return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
@@ -70,14 +70,15 @@ void GroundTruthLog::consume(const GroundTruth& s) {
   if (csv_ != nullptr) {
     std::fprintf(csv_,
                  "%.6f,%lld,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.5f,%.5f,%.5f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,"
-                 "%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%d\n",
+                 "%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%d,%.6f\n",
                  s.t, static_cast<long long>(s.stamp_ns), s.base_pos[0], s.base_pos[1], s.base_pos[2], s.base_quat[0],
                  s.base_quat[1], s.base_quat[2], s.base_quat[3], s.base_linvel[0], s.base_linvel[1], s.base_linvel[2],
                  s.right_sole_force[0], s.right_sole_force[1], s.right_sole_force[2], s.left_sole_force[0],
                  s.left_sole_force[1], s.left_sole_force[2], s.right_hand_contact_n, s.left_hand_contact_n,
                  s.right_hand_pos[0], s.right_hand_pos[1], s.right_hand_pos[2], s.left_hand_pos[0], s.left_hand_pos[1],
                  s.left_hand_pos[2], s.right_foot_pos[0], s.right_foot_pos[1], s.right_foot_pos[2], s.left_foot_pos[0],
-                 s.left_foot_pos[1], s.left_foot_pos[2], s.com[0], s.com[1], s.com[2], s.tilt_rad, s.fell ? 1 : 0);
+                 s.left_foot_pos[1], s.left_foot_pos[2], s.com[0], s.com[1], s.com[2], s.tilt_rad, s.fell ? 1 : 0,
+                 s.self_penetration_m);
   }
   std::lock_guard<std::mutex> lock(mutex_);
   GroundTruthSummary& m = summary_;
@@ -98,6 +99,7 @@ void GroundTruthLog::consume(const GroundTruth& s) {
                               dist(s.left_foot_pos, m.first.left_foot_pos)});
   m.min_total_normal_force = std::min(m.min_total_normal_force, s.right_sole_force[2] + s.left_sole_force[2]);
   m.fell = m.fell || s.fell;
+  m.max_self_penetration_m = std::max(m.max_self_penetration_m, s.self_penetration_m);
 }
 
 void GroundTruthLog::flush() {

@@ -36,6 +36,7 @@ struct GroundTruth {
   std::array<double, 3> com{};
   double tilt_rad = 0.0;  // base tilt from upright
   bool fell = false;
+  double self_penetration_m = 0.0;  // deepest contact between two robot geoms (0: none)
 };
 
 // Running extremes over every sample the logger has seen.
@@ -49,6 +50,7 @@ struct GroundTruthSummary {
   double max_foot_slip = 0.0;      // largest sole displacement from the first sample
   double min_total_normal_force = 1e9;  // sum of both soles' vertical force
   bool fell = false;
+  double max_self_penetration_m = 0.0;
   GroundTruth first, last;
 };
 

@@ -220,6 +220,9 @@ void Plant::groundTruth(GroundTruth& g) const noexcept {
   g.left_sole_force = {};
   g.right_hand_contact_n = 0.0;
   g.left_hand_contact_n = 0.0;
+  g.self_penetration_m = 0.0;
+  const int robot_root = m_->body_rootid[ids.base_body];
+  auto onRobot = [&](int geom) { return m_->body_rootid[m_->geom_bodyid[geom]] == robot_root; };
   auto handOf = [&](int geom) {
     const int b = m_->geom_bodyid[geom];
     const int parent = m_->body_parentid[b];
@@ -229,6 +232,7 @@ void Plant::groundTruth(GroundTruth& g) const noexcept {
   };
   for (int c = 0; c < d_->ncon; ++c) {
     const mjContact& con = d_->contact[c];
+    if (onRobot(con.geom1) && onRobot(con.geom2)) g.self_penetration_m = std::max(g.self_penetration_m, -con.dist);
     if (con.efc_address < 0) continue;
     mjtNum f[6];
     mj_contactForce(m_, d_, c, f);
