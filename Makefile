@@ -15,6 +15,9 @@ BUILD ?= build
 CMAKE_FLAGS ?=
 CTEST_FLAGS ?= --output-on-failure
 
+RUN_SECONDS ?= 20
+JITTER_SECONDS ?= 10
+
 .PHONY: all deps build test test-unit test-tsan cross run bench jitter clean
 
 all: build
@@ -31,19 +34,36 @@ test-unit: build
 
 test: test-unit test-tsan cross
 
-# Onboard-only tree with -fsanitize=thread: the lock-free primitives and the
-# runtime's threads. Cyclone and MuJoCo are not instrumented, so they are out.
+# Onboard-only tree with -fsanitize=thread: the lock-free primitives, the
+# runtime's threads and the CAN master. Cyclone and MuJoCo are not
+# instrumented (false reports), so DDS and the offboard half are out.
 test-tsan: deps
-	@cmake -S . -B build-tsan -DHRP2_SANITIZE=thread -DHRP2_OFFBOARD=OFF -DHRP2_WITH_DDS=OFF \
-	  -DHRP2_WITH_CAN=OFF -DHRP2_BENCH=OFF > build-tsan.configure.log 2>&1 || { cat build-tsan.configure.log; exit 1; }
+	@cmake -S . -B build-tsan -DHRP2_SANITIZE=thread -DHRP2_OFFBOARD=OFF -DHRP2_WITH_DDS=OFF -DHRP2_WITH_CAN=ON \
+	  -DHRP2_BENCH=OFF > build-tsan.configure.log 2>&1 || { cat build-tsan.configure.log; exit 1; }
 	@cmake --build build-tsan -j $(JOBS)
-	cd build-tsan && TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" ctest -j $(JOBS) $(CTEST_FLAGS) -L 'rt|runtime|policy'
+	cd build-tsan && TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" ctest -j $(JOBS) $(CTEST_FLAGS) -L '^(rt|runtime|policy|can)$$'
 
 cross: deps
 	@cmake -S . -B build-aarch64 -DCMAKE_TOOLCHAIN_FILE=toolchain/aarch64-linux-gnu.cmake \
 	  -DHRP2_OFFBOARD=OFF -DHRP2_BENCH=OFF > build-aarch64.configure.log 2>&1 || { cat build-aarch64.configure.log; exit 1; }
 	@cmake --build build-aarch64 -j $(JOBS)
 	cd build-aarch64 && ctest -j $(JOBS) $(CTEST_FLAGS)
+
+# The main job (for now: the simulated robot under hrp2-rt tracking the
+# synthetic wave policy; replaced by sim + hrp2-rt + hrp2-mpc over DDS).
+run: build
+	$(BUILD)/rt/app/hrp2-rt --hal=sim:mode=wall --policy=wave --duration=$(RUN_SECONDS)
+
+# Each benchmark prints its own RESULT lines (see README.md, Figures).
+bench: build
+	$(BUILD)/tests/bench/rt_bench
+	$(BUILD)/tests/can/hrp2-can-bench
+	$(BUILD)/tests/dds/hrp2-dds-bench
+	$(BUILD)/tests/sim/sim_speed_bench
+	$(BUILD)/offboard/sysid/hrp2-sysid check
+
+jitter: build
+	bash tests/jitter/jitter.sh $(BUILD)/rt/app/hrp2-rt --seconds $(JITTER_SECONDS)
 
 clean:
 	rm -rf build build-tsan build-aarch64 *.configure.log
