@@ -20,3 +20,8 @@ hrp2_target_defaults(hrp2-mpc)
 # main.cpp compiles no Eigen code (the libraries' headers keep it out), so
 # it keeps the compiler's default -march.
 target_compile_options(hrp2-mpc PRIVATE -Wno-null-dereference)
+# --link=dds when this build has the DDS link (drivers/ is configured first).
+if(TARGET hrp2_dds)
+  target_link_libraries(hrp2-mpc PRIVATE hrp2_dds)
+  target_compile_definitions(hrp2-mpc PRIVATE HRP2_HAVE_DDS=1)
+endif()

@@ -1,10 +1,11 @@
 // offboard/mpc/main.cpp — hrp2-mpc: the whole-body MPC solver process.
 //
 // Loads a task file, builds the planning model and the solver, and runs the
-// MPC loop (mpc_loop.h) over a link. --link=inprocess (the default until
-// the DDS link is wired in) runs the robot in the same process: the
-// lockstep MuJoCo plant of lockstep_plant.h, which executes the policies as
-// hrp2-rt would. Prints a live status line and, with --csv, a per-cycle log;
+// MPC loop (mpc_loop.h) over a link: --link=inprocess (default) runs the
+// robot in the same process (the lockstep MuJoCo plant of
+// lockstep_plant.h, which executes the policies as hrp2-rt would);
+// --link=dds[:k=v,...] talks to hrp2-rt over drivers/dds (targets from the
+// DDS target topic, e.g. hrp2-target, and from --target) until SIGINT. Prints a live status line and, with --csv, a per-cycle log;
 // at the end a summary. Exit codes: 0 done, 1 the run failed (a fall, an
 // engine error), 2 bad flags or input files (one line saying which).
 #include <CLI/CLI.hpp>
@@ -23,6 +24,9 @@
 #include "offboard/mpc/mpc_loop.h"
 #include "offboard/mpc/scripted_targets.h"
 #include "offboard/task/task_instance.h"
+#if HRP2_HAVE_DDS
+#include "drivers/dds/dds_link.h"
+#endif
 
 namespace {
 
@@ -52,6 +56,20 @@ class Fanout final : public hrp2::mpc::CycleObserver {
   }
 };
 
+// Targets from two sources (the link's topic and --target scripts).
+class BothTargets final : public hrp2::policy::TargetSource {
+ public:
+  BothTargets(hrp2::policy::TargetSource* a, hrp2::policy::TargetSource* b) : a_(a), b_(b) {}
+  bool poll(hrp2::policy::TargetMsg& out) override {
+    if (a_ != nullptr && a_->poll(out)) return true;
+    return b_ != nullptr && b_->poll(out);
+  }
+
+ private:
+  hrp2::policy::TargetSource* a_;
+  hrp2::policy::TargetSource* b_;
+};
+
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
@@ -73,8 +91,16 @@ int main(int argc, char** argv) {
   app.add_option("--task", task_arg, "task file, or the name of a shipped task (" HRP2_TASK_DIR ")")->capture_default_str();
   app.add_option("--actuation", actuation, "override the task's model: position | torque")
       ->check(CLI::IsMember({"position", "torque"}));
-  app.add_option("--link", link, "transport to the robot: inprocess (a lockstep simulated robot in this process)")
+  app.add_option("--link", link,
+                 "transport to the robot: inprocess (a lockstep simulated robot in this process)"
+#if HRP2_HAVE_DDS
+                 " | dds[:domain=N,config=loopback|two-machine|FILE,security=DIR,...] (hrp2-rt over DDS)"
+#endif
+                 )
       ->capture_default_str();
+  double state_timeout = 10.0;
+  app.add_option("--state-timeout", state_timeout, "dds: give up after this many seconds without a robot state")
+      ->capture_default_str()->check(CLI::Range(0.1, 3600.0));
   app.add_option("--lag", lag, "expected policy lag tau in s (state prediction horizon)")->capture_default_str()->check(CLI::Range(0.0, 1.0));
   app.add_flag("--estimate-lag", estimate_lag, "estimate tau online from the lags the robot reports");
   app.add_option("--iterations", iterations, "solver iterations per measurement")->capture_default_str()->check(CLI::Range(1, 100));
@@ -102,8 +128,14 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return fail(std::string(e.what()) + " (see --help)", 2);
   }
-  if (link != "inprocess")
-    return fail("--link '" + link + "' is not available in this build (available: inprocess)", 2);
+  const bool dds_link = link == "dds" || link.rfind("dds:", 0) == 0;
+#if HRP2_HAVE_DDS
+  const char* links_built = "inprocess, dds";
+#else
+  const char* links_built = "inprocess";
+#endif
+  if (link != "inprocess" && (!dds_link || std::string(links_built) == "inprocess"))
+    return fail("--link '" + link + "' is not available in this build (available: " + links_built + ")", 2);
 
   // Task, model, solver.
   const std::string task_path = task_arg.find('/') != std::string::npos || task_arg.ends_with(".yaml")
@@ -123,12 +155,51 @@ int main(int argc, char** argv) {
   cfg.solver.derivative_skip = skip;
   cfg.solver.regularization_floor = reg_floor;
   cfg.solver.knots = knots > 0 ? knots : ti->spec.knots;
+  cfg.state_timeout_ns = static_cast<std::int64_t>(state_timeout * 1e9);
   auto loop = mpc::MpcLoop::create(*ti, cfg);
   if (!loop) return fail(loop.error().message, 2);
 
   mpc::ScriptedTargets scripted;
   for (const auto& t : targets)
     if (Status st = scripted.add(t); !st) return fail(st.error().message, 2);
+
+#if HRP2_HAVE_DDS
+  if (dds_link) {
+    auto opts = dds::parseDdsSpec(link, "solver");
+    if (!opts) return fail("--link: " + opts.error().message, 2);
+    auto l = dds::makeDdsSolverLink(*opts);
+    if (!l) return fail("--link: " + l.error().message, 1);
+    std::unique_ptr<mpc::CsvCycleLog> log;
+    if (!csv_path.empty()) {
+      auto c = mpc::CsvCycleLog::open(csv_path, **loop);
+      if (!c) return fail(c.error().message, 2);
+      log = std::move(c.value());
+    }
+    const bool tty_dds = isatty(fileno(stderr)) != 0;
+    const bool live_dds = status == "live" || (status == "auto" && tty_dds);
+    mpc::StatusPrinter out(status == "off" ? nullptr : stderr, live_dds, live_dds ? 10.0 : 2.0, log.get());
+    Fanout fan_dds;
+    fan_dds.to = {&scripted, &out};
+    BothTargets both(l->get(), &scripted);
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+    std::fprintf(stderr, "hrp2-mpc: task %s (%s-driven, %d controls), waiting for the robot on %s\n", ti->spec.name.c_str(),
+                 ti->spec.model.actuation.c_str(), ti->controls.nu(), link.c_str());
+    std::thread closer([&] {
+      while (!g_stop.load()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      (*l)->close();
+    });
+    Status run_dds = (*loop)->run(**l, **l, &both, g_stop, &fan_dds);
+    g_stop.store(true);
+    closer.join();
+    out.finish();
+    std::fprintf(stderr, "hrp2-mpc: %llu cycles, %llu policies sent; median solve %.1f ms (derivatives %.1f, backward %.1f, line search %.1f)\n",
+                 static_cast<unsigned long long>((*loop)->cycles()), static_cast<unsigned long long>((*l)->policiesSent()),
+                 median(fan_dds.solve_ms), median(fan_dds.deriv_ms), median(fan_dds.back_ms), median(fan_dds.ls_ms));
+    if (!run_dds) return fail(run_dds.error().message, 1);
+    return 0;
+  }
+#endif
 
   // The robot: a lockstep simulated HRP-2 in this process.
   mpc::LockstepPlantConfig pc;

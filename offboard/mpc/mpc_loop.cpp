@@ -9,6 +9,7 @@
 #include "offboard/solver/mujoco_support.h"
 #include "offboard/solver/state_space.h"
 #include "offboard/task/planning_model.h"
+#include "policy/validate.h"
 
 namespace hrp2::mpc {
 namespace {
@@ -185,6 +186,14 @@ const CycleReport& MpcLoop::cycle(const policy::RobotStateMsg& msg, policy::Targ
   policy_.stats.linesearch_ms = report_.linesearch_ms;
   policy_.stats.iterations = report_.iterations;
   policy_.stats.regularization = solver_->lambda();
+  // What the robot's receiver will check: a refusal is reported here (the
+  // policy still goes out; the robot decides).
+  const policy::Verdict v = policy::validate(policy_, policy_.t_measured_ns, policy::ValidationLimits{}, 0, 0);
+  if (!v.ok()) {
+    ++refusable_;
+    report_.error = "the runtime will refuse this policy: " + std::string(policy::toString(v.reason)) + " at " +
+                    std::to_string(v.index);
+  }
   have_policy_ = true;
   report_.seq = seq_;
   report_.cycle_ms = msSince(t_start);

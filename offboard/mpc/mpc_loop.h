@@ -108,6 +108,8 @@ class MpcLoop {
   const task::TaskInstance& instance() const noexcept { return ti_; }
   const LagEstimator& lag() const noexcept { return lag_; }
   std::uint64_t cycles() const noexcept { return report_.cycle; }
+  // Policies policy::validate refused (they were sent; the robot refuses them).
+  std::uint64_t refusable() const noexcept { return refusable_; }
   policy::ControlKind kind() const noexcept { return kind_; }
 
  private:
@@ -129,6 +131,7 @@ class MpcLoop {
   bool started_ = false;
   std::int64_t t0_ns_ = 0;
   std::uint64_t seq_ = 0;
+  std::uint64_t refusable_ = 0;
   CycleReport report_;
 };
 
