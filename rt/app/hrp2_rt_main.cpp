@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   std::string hal_spec = "model", policy_spec = "none", state_spec = "none", mode_text = "feedback";
   std::string clock_text = "wall", log_path;
   double rate = 200.0, duration = 0.0, status_every = 1.0, hold_ms = 400.0, damp_ms = 2000.0, max_age_ms = 1000.0;
+  double lockstep_lag_ms = 100.0;
   int priority = 80, cpu = -1, state_every = 1;
   bool no_mlock = false, no_rt = false, auto_rearm = false, quiet = false;
 
@@ -48,6 +49,9 @@ int main(int argc, char** argv) {
   app.add_option("--mode", mode_text, "tracking mode: feedback | feedforward | reference")->capture_default_str();
   app.add_option("--clock", clock_text, "wall (real time) | lockstep (simulated time, as fast as possible)")
       ->check(CLI::IsMember({"wall", "lockstep"}))->capture_default_str();
+  app.add_option("--lockstep-lag-ms", lockstep_lag_ms,
+                 "lockstep with a solver link: the simulated policy lag tau (rt/lockstep_cadence.h)")
+      ->check(CLI::Range(1.0, 1000.0))->capture_default_str();
   app.add_option("--duration", duration, "seconds to run (clock time); 0 = until SIGINT/SIGTERM")->check(CLI::NonNegativeNumber);
   app.add_option("--hold-after-ms", hold_ms, "watchdog T1: policy age that freezes the targets")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--damp-after-ms", damp_ms, "watchdog T2: policy age that switches to damping")->check(CLI::PositiveNumber)->capture_default_str();
@@ -97,6 +101,8 @@ int main(int argc, char** argv) {
   cfg.receiver.limits.max_age_ns = static_cast<std::int64_t>(max_age_ms * 1e6);
   cfg.publisher.state_every = state_every;
   cfg.publisher.log_path = log_path;
+  const bool link_source = policy_spec == "dds" || policy_spec.rfind("dds:", 0) == 0;
+  if (clock_text == "lockstep" && link_source) cfg.lockstep_lag_ns = static_cast<std::int64_t>(lockstep_lag_ms * 1e6);
 
   hal::BackendContext ctx{clock.get(), cfg.loop.period_ns};
   auto backend = registry.create(hal_spec, ctx);
