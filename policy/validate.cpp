@@ -80,7 +80,7 @@ Verdict validate(const Policy& p, std::int64_t now_ns, const ValidationLimits& l
     const double* q = p.qAt(static_cast<int>(k));
     double qn = 0;
     for (int i = 3; i < 7; ++i) qn += q[i] * q[i];
-    if (std::abs(qn - 1.0) > 1e-3) return fail(Reject::kCommandOutOfRange, static_cast<int>(k));
+    if (std::abs(qn - 1.0) > 1e-3) return fail(Reject::kCommandOutOfRange);  // base quaternion: no joint
     for (int j = 0; j < hal::kNumJoints; ++j) {
       const double qj = q[hal::kJointQ0 + j];
       const auto& info = J[static_cast<std::size_t>(j)];

@@ -49,7 +49,7 @@ struct ValidationLimits {
 
 struct Verdict {
   Reject reason = Reject::kNone;
-  int index = -1;           // the knot, control or joint involved, when one is
+  int index = -1;           // the joint (command-out-of-range), knot (times, gains) or control (sizes) involved
   bool ok() const { return reason == Reject::kNone; }
 };
 

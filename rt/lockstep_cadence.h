@@ -10,8 +10,13 @@
 //     (this is a TimeGate on the SimClock);
 // so the solver always sees exactly the states t_0, t_1, ... and its policy
 // for t_i is in force from the tick at t_i + τ, as on the robot with a lag
-// of τ (rounded up to the control period). The publisher thread asks shouldPublish(); the receiver reports
-// accepted(); the RT thread's clock asks allows(). All lock-free.
+// of τ (rounded up to the control period). A refused policy answers the
+// request too (the robot goes on with the plan it has, as it would on
+// hardware). If no answer comes within `give_up_real_ns` of real time (a
+// dead solver), the gate stops holding time, counts it, and the watchdog
+// takes over in simulated time. The publisher thread asks shouldPublish();
+// the receiver reports answered(); the RT thread's clock asks allows().
+// All lock-free.
 #pragma once
 
 #include <atomic>
@@ -25,14 +30,16 @@ namespace hrp2::rt {
 class LockstepCadence final : public TimeGate {
  public:
   // `start_ns`: the clock when the loop starts (its first tick is start + period).
-  LockstepCadence(std::int64_t lag_ns, std::int64_t period_ns, std::int64_t start_ns)
-      : lag_ns_(lag_ns), period_ns_(period_ns), first_tick_ns_(start_ns + period_ns) {}
+  LockstepCadence(std::int64_t lag_ns, std::int64_t period_ns, std::int64_t start_ns,
+                  std::int64_t give_up_real_ns = 10'000'000'000)
+      : lag_ns_(lag_ns), period_ns_(period_ns), first_tick_ns_(start_ns + period_ns), give_up_ns_(give_up_real_ns) {}
 
   // Publisher thread: true when the state stamped `stamp_ns` is the next
   // measurement instant (and then it becomes the outstanding request).
   bool shouldPublish(std::int64_t stamp_ns) noexcept;
-  // Receiver thread: a policy computed from the measurement at t_measured_ns was accepted.
-  void accepted(std::int64_t t_measured_ns) noexcept;
+  // Receiver thread: a policy computed from the measurement at t_measured_ns
+  // was accepted or refused.
+  void answered(std::int64_t t_measured_ns) noexcept;
   // RT thread (SimClock): may simulated time move to t_ns?
   bool allows(std::int64_t t_ns) const noexcept override;
 
@@ -44,11 +51,19 @@ class LockstepCadence final : public TimeGate {
     return request_ns + (k < 1 ? 1 : k) * period_ns_;
   }
   std::uint64_t requests() const noexcept { return requests_.load(std::memory_order_relaxed); }
+  std::uint64_t givenUp() const noexcept { return given_up_.load(std::memory_order_relaxed); }
+  // A request is out and unanswered: the publisher repeats it (a state sent
+  // before the link matched the solver would otherwise be lost for good).
+  bool awaitingAnswer() const noexcept {
+    return request_ns_.load(std::memory_order_acquire) != INT64_MIN && !answered_.load(std::memory_order_acquire);
+  }
 
  private:
-  const std::int64_t lag_ns_, period_ns_, first_tick_ns_;
+  const std::int64_t lag_ns_, period_ns_, first_tick_ns_, give_up_ns_;
+  std::atomic<std::int64_t> request_real_ns_{0};  // real time the request went out
+  mutable std::atomic<std::uint64_t> given_up_{0};
   std::atomic<std::int64_t> request_ns_{INT64_MIN};  // the outstanding measurement instant
-  std::atomic<bool> answered_{true};
+  mutable std::atomic<bool> answered_{true};  // allows() sets it when giving up
   std::atomic<std::uint64_t> requests_{0};
 };
 

@@ -66,6 +66,9 @@ void PolicyReceiver::handleOne(std::int64_t timeout_ns) {
                                                  have_active_ ? active_.t_measured_ns : 0);
       if (!v.ok()) {
         rejects_.count(v.reason);
+        last_reject_.store(static_cast<std::uint8_t>(v.reason), std::memory_order_relaxed);
+        last_reject_index_.store(v.index, std::memory_order_relaxed);
+        if (cfg_.cadence != nullptr) cfg_.cadence->answered(incoming_.t_measured_ns);
         return;
       }
       accept();
@@ -73,6 +76,8 @@ void PolicyReceiver::handleOne(std::int64_t timeout_ns) {
     }
     case policy::SourceEvent::Kind::kRejected:
       rejects_.count(ev.reason);
+      last_reject_.store(static_cast<std::uint8_t>(ev.reason), std::memory_order_relaxed);
+      last_reject_index_.store(-1, std::memory_order_relaxed);
       return;
     case policy::SourceEvent::Kind::kPeerLost:
       peer_lost_.store(true, std::memory_order_release);
@@ -94,7 +99,7 @@ void PolicyReceiver::accept() {
   slot.received_ns = now;
   waitForRtTick();
   plans_.publish();
-  if (cfg_.cadence != nullptr) cfg_.cadence->accepted(incoming_.t_measured_ns);
+  if (cfg_.cadence != nullptr) cfg_.cadence->answered(incoming_.t_measured_ns);
   std::swap(active_, incoming_);  // swaps buffers: no allocation
   have_active_ = true;
   peer_lost_.store(false, std::memory_order_release);
@@ -121,6 +126,8 @@ ReceiverStats PolicyReceiver::stats() const noexcept {
   s.last_resample_ns = resample_ns_.load(std::memory_order_relaxed);
   s.source_closed = closed_.load(std::memory_order_relaxed);
   s.peer_lost = peer_lost_.load(std::memory_order_relaxed);
+  s.last_reject = static_cast<policy::Reject>(last_reject_.load(std::memory_order_relaxed));
+  s.last_reject_index = last_reject_index_.load(std::memory_order_relaxed);
   return s;
 }
 

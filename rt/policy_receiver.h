@@ -52,6 +52,8 @@ struct ReceiverStats {
   std::int64_t last_resample_ns = 0; // real time spent resampling the last one
   bool source_closed = false;
   bool peer_lost = false;
+  policy::Reject last_reject = policy::Reject::kNone;  // the latest refusal and
+  int last_reject_index = -1;                         // the knot/joint it named
 };
 
 class PolicyReceiver final : public TimeGate {
@@ -89,6 +91,8 @@ class PolicyReceiver final : public TimeGate {
   std::atomic<std::uint64_t> accepted_{0}, spliced_{0}, truncated_{0}, last_seq_{0};
   std::atomic<std::int64_t> last_lag_{0}, max_lag_{0}, resample_ns_{0};
   std::atomic<bool> closed_{false};
+  std::atomic<std::uint8_t> last_reject_{0};
+  std::atomic<int> last_reject_index_{-1};
   const std::atomic<std::int64_t>* rt_done_ns_;
   std::atomic<std::int64_t> hold_until_;
   std::thread thread_;

@@ -77,11 +77,20 @@ void StatePublisher::drain() {
       if (decorate_) decorate_(m);
       sink_->publish(m);
       published_.fetch_add(1, std::memory_order_relaxed);
+      last_sent_ = m;
+      last_sent_real_ns_ = monotonicNowNs();
     }
   }
   if (any) {
     latest_.writeSlot() = r;
     latest_.publish();
+  }
+  constexpr std::int64_t kRepeatNs = 200'000'000;
+  if (sink_ != nullptr && cfg_.cadence != nullptr && cfg_.cadence->awaitingAnswer() &&
+      monotonicNowNs() - last_sent_real_ns_ > kRepeatNs) {
+    sink_->publish(last_sent_);
+    last_sent_real_ns_ = monotonicNowNs();
+    repeats_.fetch_add(1, std::memory_order_relaxed);
   }
 }
 

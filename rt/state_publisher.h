@@ -43,6 +43,7 @@ class StatePublisher {
 
   std::uint64_t published() const noexcept { return published_.load(std::memory_order_relaxed); }
   std::uint64_t logged() const noexcept { return logged_.load(std::memory_order_relaxed); }
+  std::uint64_t repeated() const noexcept { return repeats_.load(std::memory_order_relaxed); }
   // The newest record drained (for the status line). One reader thread only.
   bool latest(TickRecord& out);
 
@@ -58,6 +59,9 @@ class StatePublisher {
   std::atomic<bool> stop_{false};
   std::thread thread_;
   std::atomic<std::uint64_t> published_{0}, logged_{0};
+  policy::RobotStateMsg last_sent_;   // lockstep: repeated while unanswered
+  std::int64_t last_sent_real_ns_ = 0;
+  std::atomic<std::uint64_t> repeats_{0};
   TripleBuffer<TickRecord> latest_;
   bool have_latest_ = false;  // reader side
 };

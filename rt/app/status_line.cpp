@@ -35,6 +35,16 @@ std::string statusLine(const RuntimeStatus& s, const policy::RejectCounters* rej
                 rejectsText(rejects).c_str(),
                 s.allocations_measured ? std::to_string(s.rt_allocations).c_str() : "unmeasured");
   std::string line = buf;
+  if (s.receiver.last_reject != policy::Reject::kNone) {
+    line += " (last refusal: " + std::string(policy::toString(s.receiver.last_reject));
+    const int i = s.receiver.last_reject_index;
+    const bool joint_reason = s.receiver.last_reject == policy::Reject::kCommandOutOfRange;
+    if (i >= 0) {
+      line += joint_reason && i < hal::kNumJoints ? " at " + std::string(hal::joints()[static_cast<std::size_t>(i)].name)
+                                                  : " at index " + std::to_string(i);
+    }
+    line += ")";
+  }
   if (s.hal_state == hal::Lifecycle::kError) {
     line += " HAL-FAULT joint=" + std::to_string(s.hal_fault.joint) + " cause=" +
             std::string(hal::toString(s.hal_fault.cause)) + " (" + s.hal_fault.detail + ")";

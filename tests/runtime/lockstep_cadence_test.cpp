@@ -98,9 +98,9 @@ TEST(LockstepCadence, GateHoldsTheInstantUntilTheAnswer) {
   EXPECT_FALSE(c.shouldPublish(10 * kMs));
   EXPECT_TRUE(c.allows(100 * kMs));
   EXPECT_FALSE(c.allows(105 * kMs));  // t_0 + τ: needs the answer
-  c.accepted(4 * kMs);                // an answer to something else
+  c.answered(4 * kMs);                // an answer to something else
   EXPECT_FALSE(c.allows(105 * kMs));
-  c.accepted(5 * kMs);
+  c.answered(5 * kMs);
   EXPECT_TRUE(c.allows(105 * kMs));
   EXPECT_FALSE(c.allows(110 * kMs));  // not past t_1 before t_1 is published
   EXPECT_FALSE(c.shouldPublish(100 * kMs));
@@ -109,6 +109,21 @@ TEST(LockstepCadence, GateHoldsTheInstantUntilTheAnswer) {
   EXPECT_EQ(c.requests(), 2u);
   rt::LockstepCadence odd(42 * kMs, 5 * kMs, 0);  // τ not a multiple of the period: rounds up
   EXPECT_EQ(odd.nextInstant(5 * kMs), 50 * kMs);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(LockstepCadence, GivesUpOnADeadSolverAfterItsRealTimeout) {
+  rt::LockstepCadence c(100 * kMs, 5 * kMs, 0, /*give_up_real_ns=*/2 * kMs);
+  ASSERT_TRUE(c.shouldPublish(5 * kMs));
+  EXPECT_FALSE(c.allows(105 * kMs));
+  std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  EXPECT_TRUE(c.allows(105 * kMs));  // no answer for 2 ms of real time: stop holding
+  EXPECT_EQ(c.givenUp(), 1u);
+  EXPECT_TRUE(c.shouldPublish(105 * kMs));  // and the cadence goes on
+  EXPECT_TRUE(c.awaitingAnswer());
 }
 
 }  // namespace

@@ -1,0 +1,155 @@
+// tests/hil/eval/hil_eval_main.cpp — hrp2-hil-eval, the verdict on a run.
+//
+// Reads a run's logs (simulator ground truth, solver cycles, runtime ticks,
+// the runtime's RTSUMMARY line and the target schedule), prints what the
+// paper's experiments are judged by, checks the pass criteria it is given
+// and ends with the summary line
+//   RESULT scenario name=.. mode=.. hand_error_cm=.. tracking_rms_cm=.. fell=0|1 overruns=.. ...
+// (or `RESULT run ...` for make run). Exit 0 when every criterion holds,
+// 1 when one fails, 2 on unusable input.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <regex>
+#include <string>
+
+#include "tests/hil/eval/hil_metrics.h"
+
+namespace {
+
+long readOverruns(const std::string& path, std::string* err) {
+  std::ifstream in(path);
+  if (!in) {
+    *err = path + ": cannot open";
+    return -1;
+  }
+  std::string line;
+  const std::regex re(R"(RTSUMMARY .*overruns=([0-9]+))");
+  std::smatch m;
+  while (std::getline(in, line)) {
+    if (std::regex_search(line, m, re)) return std::stol(m[1].str());
+  }
+  *err = path + ": no RTSUMMARY line (did hrp2-rt finish?)";
+  return -1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace hrp2::hil;
+  CLI::App app{"hrp2-hil-eval: judge a hardware-in-the-loop run from its logs"};
+  std::string gt_path, mpc_path, rt_path, summary_path, targets_path, name = "run", mode = "lockstep", kind = "scenario";
+  double max_hand = 3.0, max_track = 5.0, max_slip = 1.0, max_pen = 2.0, min_base_z = 0.45;
+  bool zero_overruns = false, report_only = false;
+  std::vector<std::string> contacts;
+  EvalOptions opt;
+  app.add_option("--gt", gt_path, "simulator ground-truth CSV")->required();
+  app.add_option("--mpc", mpc_path, "hrp2-mpc cycle CSV")->required();
+  app.add_option("--rt", rt_path, "hrp2-rt tick CSV (policy switches, lag)");
+  app.add_option("--rt-summary", summary_path, "hrp2-rt's stdout (its RTSUMMARY line: overruns)");
+  app.add_option("--targets", targets_path, "target schedule CSV t,name,x,y,z (task time)");
+  app.add_option("--name", name, "scenario name");
+  app.add_option("--mode", mode, "lockstep | wallclock")->check(CLI::IsMember({"lockstep", "wallclock"}));
+  app.add_option("--result", kind, "scenario | run")->check(CLI::IsMember({"scenario", "run"}));
+  app.add_option("--max-hand-error-cm", max_hand, "static holds")->capture_default_str();
+  app.add_option("--max-tracking-rms-cm", max_track, "moving targets")->capture_default_str();
+  app.add_option("--max-foot-slip-cm", max_slip, "feet fixed")->capture_default_str();
+  app.add_option("--max-penetration-mm", max_pen, "robot-robot contacts")->capture_default_str();
+  app.add_option("--min-base-z", min_base_z, "no fall: base height, m")->capture_default_str();
+  app.add_flag("--zero-overruns", zero_overruns, "require zero RT overruns (lockstep)");
+  app.add_option("--contact", contacts, "NAME=N: mean normal force over the last second at least N");
+  app.add_option("--unreachable", opt.unreachable, "NAME@T: do not judge the hold starting at T");
+  app.add_option("--min-hold", opt.min_hold_s, "judge holds at least this long, s")->capture_default_str();
+  app.add_option("--settle", opt.settle_s, "tracking ignores this start of a moving segment, s")->capture_default_str();
+  app.add_flag("--report-only", report_only, "print figures, never fail on criteria");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "hrp2-hil-eval: %s\n", e.what());
+    return 2;
+  }
+  for (const auto& c : contacts) {
+    const auto eq = c.find('=');
+    if (eq == std::string::npos) {
+      std::fprintf(stderr, "hrp2-hil-eval: --contact wants NAME=N, not '%s'\n", c.c_str());
+      return 2;
+    }
+    opt.contact_min_n[c.substr(0, eq)] = std::stod(c.substr(eq + 1));
+  }
+  auto fail_input = [](const hrp2::Error& e) {
+    std::fprintf(stderr, "hrp2-hil-eval: %s\n", e.message.c_str());
+    return 2;
+  };
+  auto gt = CsvTable::read(gt_path);
+  if (!gt) return fail_input(gt.error());
+  auto mpc = CsvTable::read(mpc_path);
+  if (!mpc) return fail_input(mpc.error());
+  RunLogs logs;
+  logs.ground_truth = &gt.value();
+  logs.mpc = &mpc.value();
+  hrp2::Expected<CsvTable> rt = hrp2::makeError("");
+  if (!rt_path.empty()) {
+    rt = CsvTable::read(rt_path);
+    if (!rt) return fail_input(rt.error());
+    logs.rt = &rt.value();
+  }
+  if (!targets_path.empty()) {
+    auto t = readTargets(targets_path);
+    if (!t) return fail_input(t.error());
+    logs.targets = std::move(t.value());
+  }
+  long overruns = 0;
+  if (!summary_path.empty()) {
+    std::string err;
+    overruns = readOverruns(summary_path, &err);
+    if (overruns < 0) return fail_input(hrp2::makeError(err));
+  }
+  auto m = evaluate(logs, opt);
+  if (!m) return fail_input(m.error());
+
+  std::printf("%s (%s), %.1f s of task time\n", name.c_str(), mode.c_str(), m->run_s);
+  for (const auto& h : m->holds) {
+    std::printf("  hold %-10s %5.2f..%5.2f s: hand error %.2f cm%s\n", h.name.c_str(), h.t_begin, h.t_end, h.error_cm,
+                h.judged ? "" : " (unreachable by design: not judged)");
+  }
+  if (m->tracked_moving) std::printf("  moving target: tracking error RMS %.2f cm\n", m->tracking_rms_cm);
+  std::printf("  base min height %.3f m, feet slip %.2f cm, self-penetration %.2f mm, capture-point margin %.1f cm\n",
+              m->min_base_z, m->foot_slip_cm, m->penetration_mm, m->balance_margin_cm);
+  for (const auto& [hand, f] : m->contact_n) std::printf("  %s contact force (last 1 s) %.1f N\n", hand.c_str(), f);
+  std::printf("  policy switches %d, lag p50 %.1f ms p99 %.1f ms max %.1f ms, RT overruns %ld\n", m->policy_switches,
+              m->lag_p50_ms, m->lag_p99_ms, m->lag_max_ms, overruns);
+
+  int failed = 0;
+  auto check = [&](bool ok, const std::string& what) {
+    if (!ok) {
+      std::printf("  FAIL: %s\n", what.c_str());
+      ++failed;
+    }
+  };
+  const bool fell = m->fell || m->min_base_z < min_base_z;
+  check(!fell, "the robot fell (base below " + std::to_string(min_base_z) + " m or the plant's fall flag)");
+  check(m->hand_error_cm <= max_hand, "hand error " + std::to_string(m->hand_error_cm) + " cm > " + std::to_string(max_hand));
+  check(!m->tracked_moving || m->tracking_rms_cm <= max_track,
+        "tracking RMS " + std::to_string(m->tracking_rms_cm) + " cm > " + std::to_string(max_track));
+  check(m->foot_slip_cm <= max_slip, "feet moved " + std::to_string(m->foot_slip_cm) + " cm > " + std::to_string(max_slip));
+  check(m->penetration_mm <= max_pen, "self-penetration " + std::to_string(m->penetration_mm) + " mm > " + std::to_string(max_pen));
+  check(!zero_overruns || overruns == 0, std::to_string(overruns) + " RT overruns in lockstep");
+  for (const auto& [hand, need] : opt.contact_min_n) {
+    check(m->contact_n[hand] >= need, hand + " contact " + std::to_string(m->contact_n[hand]) + " N < " + std::to_string(need));
+  }
+  if (kind == "run") {
+    std::printf("RESULT run hand_error_cm=%.2f lag_p50_ms=%.1f overruns=%ld fell=%d tracking_rms_cm=%.2f "
+                "balance_margin_cm=%.1f lag_p99_ms=%.1f\n",
+                m->hand_error_cm, m->lag_p50_ms, overruns, fell ? 1 : 0, m->tracking_rms_cm, m->balance_margin_cm,
+                m->lag_p99_ms);
+  } else {
+    std::printf("RESULT scenario name=%s mode=%s hand_error_cm=%.2f tracking_rms_cm=%.2f fell=%d overruns=%ld "
+                "foot_slip_cm=%.2f penetration_mm=%.2f balance_margin_cm=%.1f lag_p50_ms=%.1f pass=%d\n",
+                name.c_str(), mode.c_str(), m->hand_error_cm, m->tracking_rms_cm, fell ? 1 : 0, overruns, m->foot_slip_cm,
+                m->penetration_mm, m->balance_margin_cm, m->lag_p50_ms, failed == 0 ? 1 : 0);
+  }
+  return report_only || failed == 0 ? 0 : 1;
+}

@@ -1,0 +1,87 @@
+#!/usr/bin/env bash
+# Runs one of the paper's experiments as a hardware-in-the-loop substitute:
+# the simulated robot (hrp2-rt --hal=sim) and hrp2-mpc as separate processes
+# over the DDS link on loopback, then judges the logs with hrp2-hil-eval.
+#
+# usage: run_scenario.sh NAME lockstep|wallclock OUT_DIR --build DIR [--domain N]
+#          [--lag-ms MS] [--tau-ms MS] [--tracking MODE] [--sim K=V,...]
+#          [--mpc-args "..."] [--eval-args "..."] [--report-only] [--duration S]
+# NAME is a file in tests/hil/scenarios/. In lockstep the policy lag is
+# exactly --lag-ms (default 40 ms: 8 control cycles; the paper measured ~10) and the
+# run repeats bit for bit; on the wall clock the lag is whatever the solver
+# takes on this machine.
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+name=$1; mode=$2; out=$3; shift 3
+build=""; domain=""; lag_ms=40; tau_ms=""; tracking=""; sim_extra=""; mpc_extra=""; eval_extra=""; report=""; duration=""
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --build) build=$2; shift 2 ;;
+    --domain) domain=$2; shift 2 ;;
+    --lag-ms) lag_ms=$2; shift 2 ;;
+    --tau-ms) tau_ms=$2; shift 2 ;;
+    --tracking) tracking=$2; shift 2 ;;
+    --sim) sim_extra=",$2"; shift 2 ;;
+    --mpc-args) mpc_extra=$2; shift 2 ;;
+    --eval-args) eval_extra=$2; shift 2 ;;
+    --report-only) report="--report-only"; shift ;;
+    --duration) duration=$2; shift 2 ;;
+    *) echo "run_scenario.sh: unknown argument $1" >&2; exit 2 ;;
+  esac
+done
+[ -n "$build" ] || { echo "run_scenario.sh: --build DIR is required" >&2; exit 2; }
+[ -f "$here/scenarios/$name.sh" ] || { echo "run_scenario.sh: no scenario '$name' (tests/hil/scenarios/)" >&2; exit 2; }
+case "$mode" in lockstep|wallclock) ;; *) echo "run_scenario.sh: mode must be lockstep or wallclock" >&2; exit 2 ;; esac
+
+# circle NAME T0 T1 CX CY CZ R STEP: points on a circle in the y-z plane.
+circle() {
+  awk -v n="$1" -v t0="$2" -v t1="$3" -v cx="$4" -v cy="$5" -v cz="$6" -v r="$7" -v dt="$8" 'BEGIN {
+    pi = atan2(0, -1); w = 2 * pi / 6.0
+    for (t = t0; t <= t1 + 1e-9; t += dt) {
+      a = w * (t - t0)
+      printf "%.2f,%s,%.4f,%.4f,%.4f\n", t, n, cx, cy - r * cos(a), cz + r * sin(a)
+    }
+  }'
+}
+# shellcheck source=/dev/null
+. "$here/scenarios/$name.sh"
+[ -n "$duration" ] && DURATION=$duration
+[ -n "$tracking" ] && TRACKING=$tracking
+tau_ms=${tau_ms:-$lag_ms}
+if [ -z "$domain" ]; then domain=$(( 200 + $(cksum <<< "$name$mode" | cut -d' ' -f1) % 30 )); fi
+
+mkdir -p "$out"
+{ echo "t,name,x,y,z"; targets; } > "$out/targets.csv"
+mpc_targets=()
+if [ "$MPC_TARGETS" = 1 ]; then
+  while IFS=, read -r t n x y z; do mpc_targets+=("--target" "$t:$n=$x,$y,$z"); done < <(tail -n +2 "$out/targets.csv")
+fi
+
+if [ "$mode" = lockstep ]; then
+  clock=lockstep; sim_mode=lockstep; zero="--zero-overruns"
+else
+  clock=wall; sim_mode=wall; zero=""
+fi
+link="dds:domain=$domain"
+tau_s=$(awk -v t="$tau_ms" 'BEGIN { printf "%.4f", t / 1000 }')
+
+"$build/offboard/mpc/hrp2-mpc" --link="$link" --task "$TASK" --lag "$tau_s" --csv "$out/mpc.csv" --status lines \
+  --state-timeout 20 "${mpc_targets[@]}" $mpc_extra > "$out/mpc.txt" 2>&1 &
+mpc_pid=$!
+trap 'kill $mpc_pid 2>/dev/null || true' EXIT
+
+set +e
+"$build/rt/app/hrp2-rt" --clock=$clock --hal="sim:mode=$sim_mode,scene=$SCENE,log=$out/gt.csv$sim_extra" \
+  --policy="$link" --state=dds --duration="$DURATION" --lockstep-lag-ms="$lag_ms" --mode="$TRACKING" \
+  --log="$out/rt.csv" --status-every 2 > "$out/rt.txt" 2> "$out/rt.err"
+rt_rc=$?
+set -e
+kill -TERM $mpc_pid 2>/dev/null || true
+wait $mpc_pid 2>/dev/null || true
+trap - EXIT
+if [ $rt_rc -ne 0 ]; then
+  echo "run_scenario.sh: hrp2-rt exited $rt_rc"; cat "$out/rt.err"; tail -5 "$out/mpc.txt"; exit 1
+fi
+grep -h "hrp2-mpc:" "$out/mpc.txt" | tail -2 || true
+"$build/tests/hil/eval/hrp2-hil-eval" --gt "$out/gt.csv" --mpc "$out/mpc.csv" --rt "$out/rt.csv" \
+  --rt-summary "$out/rt.txt" --targets "$out/targets.csv" --name "$name" --mode "$mode" $zero $EVAL_ARGS $eval_extra $report
