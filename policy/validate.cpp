@@ -92,8 +92,8 @@ Verdict validate(const Policy& p, std::int64_t now_ns, const ValidationLimits& l
     for (std::size_t c = 0; c < m; ++c) {
       const auto& info = J[static_cast<std::size_t>(p.actuated[c])];
       const bool bad = p.kind == ControlKind::kPosition
-                           ? (u[c] < info.lower_rad - limits.joint_margin_rad ||
-                              u[c] > info.upper_rad + limits.joint_margin_rad)
+                           ? (u[c] < info.lower_rad - limits.command_margin_rad ||
+                              u[c] > info.upper_rad + limits.command_margin_rad)
                            : std::abs(u[c]) > info.max_effort_nm * limits.effort_margin;
       if (bad) return fail(Reject::kCommandOutOfRange, p.actuated[c]);
     }

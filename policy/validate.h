@@ -40,7 +40,12 @@ inline constexpr int kNumRejectReasons = static_cast<int>(Reject::kCount);
 std::string_view toString(Reject r) noexcept;
 
 struct ValidationLimits {
-  double joint_margin_rad = 0.05;    // u*, q* may exceed the limits by this much
+  double joint_margin_rad = 0.05;    // q* may exceed the joint limits by this much (soft limits)
+  // Position commands u* may exceed them by more: a servo target that
+  // presses a joint against its limit, or the target that makes the servo
+  // produce a planned torque, lies beyond it. The runtime clamps every
+  // command to the limits; this only refuses absurd ones.
+  double command_margin_rad = 0.2;
   double effort_margin = 1.5;        // torques up to margin x max_effort
   double max_abs_gain = 1e4;         // |K_ij| bound
   std::int64_t max_age_ns = 1'000'000'000;  // now - t_measured

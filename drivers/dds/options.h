@@ -12,8 +12,8 @@
 //     security=DIR       run with DDS Security, credentials from DIR (layout
 //                        of drivers/dds/security/make_test_pki.sh)
 //     identity=NAME      whose credentials in DIR (default: robot / solver)
-//     deadline_ms=N      a peer silent this long is lost (default 100)
-//     offered_deadline_ms=N  what our writers promise (default 50; <= peer's deadline_ms)
+//     deadline_ms=N      a peer silent this long is lost (default 300)
+//     offered_deadline_ms=N  what our writers promise (default 250; <= peer's deadline_ms)
 //     lease_ms=N         liveliness lease (default 1000)
 #pragma once
 
@@ -45,8 +45,8 @@ struct DdsOptions {
   std::string config;                                  // XML, file path or file:// URI; empty: $CYCLONEDDS_URI
   DdsSecurityFiles security;
   std::string identity;                                // for messages and the participant's name
-  std::int64_t peer_deadline_ns = 100'000'000;         // readers: a writer silent this long is lost
-  std::int64_t offered_deadline_ns = 50'000'000;       // writers: must be <= the peer's peer_deadline_ns
+  std::int64_t peer_deadline_ns = 300'000'000;         // readers: a writer silent this long is lost
+  std::int64_t offered_deadline_ns = 250'000'000;      // writers: must be <= the peer's peer_deadline_ns
   std::int64_t liveliness_lease_ns = 1'000'000'000;    // automatic liveliness of writers (and readers' request)
   std::int64_t heartbeat_period_ns = 100'000'000;      // heartbeat topics
 };

@@ -213,8 +213,15 @@ Status MpcLoop::run(policy::StateSource& states, policy::PolicySink& sink, polic
     }
     last_state = Clock::now();
     last_seq = msg.seq;
+    const bool warm_up = !started_;
     const CycleReport& r = cycle(msg, targets);
-    if (r.seq != 0) sink.send(policy_);
+    // The warm-up cycle runs many iterations. When the robot has published
+    // newer states meanwhile (wall clock), its policy would arrive stale
+    // (often already past its horizon): go on from the newest state instead.
+    // In lockstep no newer state comes before an answer, so it is sent.
+    policy::RobotStateMsg newer;
+    const bool superseded = warm_up && states.waitNewer(last_seq, newer, 0);
+    if (r.seq != 0 && !superseded) sink.send(policy_);
     if (observer != nullptr) observer->onCycle(r, *this);
   }
   return {};

@@ -180,6 +180,7 @@ TEST(DdsLink, SolverGoingAwayIsReportedOnceAsPeerLost) {
 TEST(DdsLink, SilentSolverIsLostAfterTheDeadline) {
   DdsOptions o = loopback(domain::kLinkPeerLostSilent);
   o.peer_deadline_ns = 200'000'000;
+  o.offered_deadline_ns = 150'000'000;  // must stay within what the reader requests
   auto r = makeDdsRobotLink(o);
   auto s = makeDdsSolverLink(o);
   ASSERT_TRUE(r.ok() && s.ok());
