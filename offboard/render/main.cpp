@@ -41,12 +41,15 @@ int fail(const std::string& msg, int code) {
 }
 
 // The geoms of a mocap body (the target markers), with their file alpha.
+// Drawn larger than in the model (a sphere of 2.5 cm radius vanishes inside
+// a hand that reached it); the model here only renders, never simulates.
+constexpr double kMarkerScale = 1.8;
 struct Marker {
   int mocap = -1;
   std::vector<int> geoms;
   std::vector<float> alpha;
 };
-Marker markerOf(const mjModel* m, int mocap_id) {
+Marker markerOf(mjModel* m, int mocap_id) {
   Marker k;
   k.mocap = mocap_id;
   if (mocap_id < 0) return k;
@@ -54,6 +57,7 @@ Marker markerOf(const mjModel* m, int mocap_id) {
     if (m->body_mocapid[m->geom_bodyid[g]] == mocap_id) {
       k.geoms.push_back(g);
       k.alpha.push_back(m->geom_rgba[4 * g + 3]);
+      m->geom_size[3 * g] *= kMarkerScale;
     }
   return k;
 }

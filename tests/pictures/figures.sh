@@ -14,7 +14,8 @@
 #        the solver's tau_ms for that policy; switch_lags.awk)
 #   fig5_cost_terms.png            every cost_<term> of MPC_CSV, log scale
 # --compare adds panel (b) from a second run below (a) in fig. 3 and 4; its
-# switch markers need that run's solver log (--compare-mpc). --labels names
+# switch markers need that run's solver log (--compare-mpc). --labels "A,B"
+# (or "A|B" when a label holds a comma) names
 # the panels. --from/--to select a time window (s, the robot clock: t_s of
 # the runtime log, t_measured_s of the solver log).
 # Size: 1200x500 per figure, 1200x900 with two panels. Logs of any length:
@@ -59,9 +60,12 @@ check_log "$mpc"
 [ -z "$rt2" ] || check_log "$rt2"
 [ -z "$mpc2" ] || check_log "$mpc2"
 
-label_a=${labels%%,*}
+# "A,B", or "A|B" when a label holds a comma.
+sep=,
+[[ $labels == *"|"* ]] && sep="|"
+label_a=${labels%%"$sep"*}
 label_b=""
-[[ $labels == *,* ]] && label_b=${labels#*,}
+[[ $labels == *"$sep"* ]] && label_b=${labels#*"$sep"}
 if [ -n "$rt2" ]; then
   label_a="(a) ${label_a}"
   label_b="(b) ${label_b}"
@@ -107,8 +111,12 @@ w=1200 h=500
 # Fig. 3: the left arm's 4 joints (hal::joints() 23..26).
 series "$rt" cmd23,cmd24,cmd25,cmd26 0 > "$tmp/fig3a.dat"
 [ -z "$rt2" ] || series "$rt2" cmd23,cmd24,cmd25,cmd26 0 > "$tmp/fig3b.dat"
+# One y range for both panels of fig. 3 (min and max over columns 2..5, 5 %
+# margin), so (a) and (b) compare at a glance.
+y_range=$(awk '{ for (i = 2; i <= 5 && i <= NF; ++i) { if (n++ == 0 || $i < lo) lo = $i; if (n == 1 || $i > hi) hi = $i } }
+  END { p = (hi - lo) * 0.05; if (p <= 0) p = 0.1; printf "%.6g %.6g", lo - p, hi + p }' "$tmp/fig3a.dat" ${rt2:+"$tmp/fig3b.dat"})
 plot fig3_left_arm_controls.gp "$out/fig3_left_arm_controls.png" $w $h \
-  da="$tmp/fig3a.dat" db="${rt2:+$tmp/fig3b.dat}" la="$label_a" lb="$label_b" \
+  da="$tmp/fig3a.dat" db="${rt2:+$tmp/fig3b.dat}" la="$label_a" lb="$label_b" ylo="${y_range% *}" yhi="${y_range#* }" \
   names="LARM_JOINT0 LARM_JOINT1 LARM_JOINT2 LARM_JOINT3"
 echo "figures: wrote $out/fig3_left_arm_controls.png"
 
