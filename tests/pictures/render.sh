@@ -19,9 +19,17 @@ command -v xvfb-run > /dev/null || {
   echo "render: no DISPLAY and no xvfb-run (Debian package xvfb: toolchain/deps.sh pictures)" >&2; exit 3; }
 err=$(mktemp)
 trap 'rm -f "$err"' EXIT
-xvfb-run -a -s "-screen 0 1280x1024x24" "$bin" "$@" 2> "$err"
-rc=$?
-cat "$err" >&2
-# xvfb-run's own failure (the X server did not start) means no GL context.
-if [ $rc -ne 0 ] && grep -q '^xvfb-run: error' "$err"; then rc=3; fi
-exit $rc
+# xvfb-run -a picks a free display number, which parallel runs can race
+# for: its own failure (the X server did not start) is retried, and after
+# three tries means no GL context.
+for try in 1 2 3; do
+  xvfb-run -a -s "-screen 0 1280x1024x24" "$bin" "$@" 2> "$err"
+  rc=$?
+  if [ $rc -ne 0 ] && grep -q '^xvfb-run: error' "$err"; then
+    [ $try -lt 3 ] && { sleep "0.$((RANDOM % 9 + 1))"; continue; }
+    cat "$err" >&2
+    exit 3
+  fi
+  cat "$err" >&2
+  exit $rc
+done
