@@ -7,6 +7,7 @@
 #   make test-tsan   the concurrency tests under ThreadSanitizer (build-tsan/)
 #   make cross       cross-build the onboard targets into build-aarch64/, test under qemu
 #   make run         the main job (see README.md)
+#   make hil         the paper's experiments, lockstep and wall clock (RESULT lines)
 #   make bench       benchmarks (RESULT lines)
 #   make jitter      RT loop vs cyclictest latency (RESULT lines)
 SHELL := /bin/bash
@@ -18,7 +19,7 @@ CTEST_FLAGS ?= --output-on-failure
 RUN_SECONDS ?= 20
 JITTER_SECONDS ?= 10
 
-.PHONY: all deps build test test-unit test-tsan cross run bench jitter clean
+.PHONY: all deps build test test-unit test-tsan cross run hil bench jitter clean
 
 all: build
 
@@ -49,10 +50,14 @@ cross: deps
 	@cmake --build build-aarch64 -j $(JOBS)
 	cd build-aarch64 && ctest -j $(JOBS) $(CTEST_FLAGS)
 
-# The main job (for now: the simulated robot under hrp2-rt tracking the
-# synthetic wave policy; replaced by sim + hrp2-rt + hrp2-mpc over DDS).
+# The main job: the simulated robot (hrp2-rt + MuJoCo plant) and hrp2-mpc
+# over DDS, whole-body reaching for a moving target (tests/hil/main_job.sh).
 run: build
-	$(BUILD)/rt/app/hrp2-rt --hal=sim:mode=wall --policy=wave --duration=$(RUN_SECONDS)
+	bash tests/hil/main_job.sh $(BUILD) out/run $(RUN_SECONDS)
+
+# The paper's experiments, lockstep and wall clock, with figures.
+hil: build
+	bash tests/hil/hil.sh $(BUILD) out/hil
 
 # Each benchmark prints its own RESULT lines (see README.md, Figures).
 bench: build
@@ -66,4 +71,4 @@ jitter: build
 	bash tests/jitter/jitter.sh $(BUILD)/rt/app/hrp2-rt --seconds $(JITTER_SECONDS)
 
 clean:
-	rm -rf build build-tsan build-aarch64 *.configure.log
+	rm -rf build build-tsan build-aarch64 out *.configure.log

@@ -85,7 +85,7 @@ int main(int argc, char** argv) {
   std::string actuation, link = "inprocess", tracking = "feedback", sim_args, csv_path, status = "auto";
   std::vector<std::string> targets;
   double lag = 0.04, plant_lag = -1, duration = 5.0;
-  bool estimate_lag = false;
+  bool estimate_lag = false, no_state_update = false;
   int iterations = 1, first_iterations = 10, threads = 0, skip = 1, knots = 0;
   double reg_floor = 0.01;
   app.add_option("--task", task_arg, "task file, or the name of a shipped task (" HRP2_TASK_DIR ")")->capture_default_str();
@@ -103,6 +103,8 @@ int main(int argc, char** argv) {
       ->capture_default_str()->check(CLI::Range(0.1, 3600.0));
   app.add_option("--lag", lag, "expected policy lag tau in s (state prediction horizon)")->capture_default_str()->check(CLI::Range(0.0, 1.0));
   app.add_flag("--estimate-lag", estimate_lag, "estimate tau online from the lags the robot reports");
+  app.add_flag("--no-state-update", no_state_update,
+               "start each cycle from the previous plan's state, not the measurement (paper Fig. 3b)");
   app.add_option("--iterations", iterations, "solver iterations per measurement")->capture_default_str()->check(CLI::Range(1, 100));
   app.add_option("--first-iterations", first_iterations, "iterations on the first measurement")
       ->capture_default_str()->check(CLI::Range(1, 1000));
@@ -149,6 +151,7 @@ int main(int argc, char** argv) {
   mpc::MpcConfig cfg;
   cfg.lag_s = lag;
   cfg.estimate_lag = estimate_lag;
+  cfg.state_update = !no_state_update;
   cfg.iterations = iterations;
   cfg.first_iterations = first_iterations;
   cfg.solver.threads = threads;

@@ -9,6 +9,7 @@
 #include "offboard/solver/mujoco_support.h"
 #include "offboard/solver/state_space.h"
 #include "offboard/task/planning_model.h"
+#include "policy/resample.h"
 #include "policy/validate.h"
 
 namespace hrp2::mpc {
@@ -144,7 +145,10 @@ const CycleReport& MpcLoop::cycle(const policy::RobotStateMsg& msg, policy::Targ
   // Prediction over τ̄ with the previous policy.
   const auto t_pred = Clock::now();
   x_pred_ = x_;
-  if (have_policy_) {
+  if (have_policy_ && !cfg_.state_update) {
+    std::array<double, policy::kMaxControls> u_unused{};
+    policy::interpolateAt(policy_, report_.t_apply_ns, x_pred_.data(), x_pred_.data() + m->nq, u_unused.data(), nullptr);
+  } else if (have_policy_) {
     if (Status st = predictor_->predict(&policy_, msg.stamp_ns, lag_ns, x_pred_.data()); !st) {
       x_pred_ = x_;  // fall back to the measurement
       report_.error = st.error().message;

@@ -53,6 +53,10 @@ inline solver::IlqrSettings defaultSolverSettings() {
 struct MpcConfig {
   TorqueOutput torque_output = TorqueOutput::kServoTargets;
   double lag_s = 0.04;          // τ̄, or its initial value when estimated
+  // State update (paper II-E, Fig. 3): each cycle starts from the
+  // measurement (predicted over τ̄). Off: from the previous plan's own
+  // state at t_apply, the measurement ignored (the paper's robot runs).
+  bool state_update = true;
   bool estimate_lag = false;    // τ̄ from the robot's reported lags
   int iterations = 1;           // solver iterations per cycle
   int first_iterations = 10;    // on the first measurement (the robot holds until then)

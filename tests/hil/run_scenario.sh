@@ -43,6 +43,7 @@ circle() {
     }
   }'
 }
+MPC_ARGS=""; WALL_MPC_ARGS=""; EVAL_ARGS=""
 # shellcheck source=/dev/null
 . "$here/scenarios/$name.sh"
 [ -n "$duration" ] && DURATION=$duration
@@ -61,13 +62,13 @@ if [ "$mode" = lockstep ]; then
   clock=lockstep; sim_mode=lockstep; zero="--zero-overruns"; lag_flag=""
 else
   # On the wall clock the lag is the solver's own: estimate τ̄ online.
-  clock=wall; sim_mode=wall; zero=""; lag_flag="--estimate-lag"
+  clock=wall; sim_mode=wall; zero=""; lag_flag="--estimate-lag $WALL_MPC_ARGS"
 fi
 link="dds:domain=$domain"
 tau_s=$(awk -v t="$tau_ms" 'BEGIN { printf "%.4f", t / 1000 }')
 
 "$build/offboard/mpc/hrp2-mpc" --link="$link" --task "$TASK" --lag "$tau_s" $lag_flag --csv "$out/mpc.csv" --status lines \
-  --state-timeout 20 "${mpc_targets[@]}" $mpc_extra > "$out/mpc.txt" 2>&1 &
+  --state-timeout 20 "${mpc_targets[@]}" $MPC_ARGS $mpc_extra > "$out/mpc.txt" 2>&1 &
 mpc_pid=$!
 trap 'kill $mpc_pid 2>/dev/null || true' EXIT
 

@@ -11,3 +11,7 @@ targets() {
   circle right_hand 2.0 4.0 0.30 -0.25 0.90 0.06 0.1   # name t0 t1 cx cy cz r step
 }
 EVAL_ARGS=""
+# The position-driven model's feedback gains are strong enough to shake the
+# robot on its feet (feet slid 1-2 cm) once the lag exceeds ~40 ms; a
+# regularisation floor of 1 conditions them (feet then move < 2 mm).
+MPC_ARGS="--reg-floor 1"

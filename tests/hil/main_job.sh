@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# make run: the main job. The simulated HRP-2 (hrp2-rt with the MuJoCo plant
+# as its HAL, wall clock, 200 Hz) and the whole-body MPC (hrp2-mpc) as
+# separate processes over DDS on loopback; the right hand reaches for a
+# target that holds, circles and holds again, while the robot balances.
+# Move the target by hand while it runs (the paper's 3D mouse), from
+# another terminal:  hrp2-target --link=dds:domain=N interactive
+# At the end: a summary (hand error, balance margin, lag, overruns), the
+# RESULT run line, figures and a short video under OUT_DIR.
+# usage: main_job.sh BUILD_DIR OUT_DIR SECONDS
+set -uo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+build=$1; out=$2; seconds=${3:-20}
+domain=$(( 220 + $$ % 10 ))
+link="dds:domain=$domain"
+mkdir -p "$out"
+hold_end=4; circle_end=$(awk -v s="$seconds" 'BEGIN { printf "%.1f", s - 4 }')
+{
+  echo "t,name,x,y,z"
+  echo "0,right_hand,0.300,-0.300,0.800"
+  awk -v t0="$hold_end" -v t1="$circle_end" 'BEGIN {
+    pi = atan2(0, -1); w = 2 * pi / 8.0
+    for (t = t0; t <= t1 + 1e-9; t += 0.1) {
+      a = w * (t - t0)
+      printf "%.2f,right_hand,%.4f,%.4f,%.4f\n", t, 0.30, -0.25 - 0.05 * cos(a), 0.85 + 0.05 * sin(a)
+    }
+  }'
+} > "$out/targets.csv"
+targets=()
+while IFS=, read -r t n x y z; do targets+=("--target" "$t:$n=$x,$y,$z"); done < <(tail -n +2 "$out/targets.csv")
+
+cores=$(nproc)
+echo "make run: whole-body reaching with balance, ${seconds} s on the wall clock, ${cores} cores."
+echo "  hrp2-rt (simulated robot, 200 Hz) <-> DDS domain $domain <-> hrp2-mpc (iLQR, 25 knots of 20 ms)"
+echo "  move the target by hand: $build/drivers/dds/hrp2-target --link=$link interactive"
+echo "  logs and pictures: $out"
+"$build/rt/app/hrp2-rt" --hal="sim:mode=wall,log=$out/gt.csv" --policy="$link" --state=dds --duration="$seconds" \
+  --log="$out/rt.csv" --status-every 5 > "$out/rt.txt" 2> "$out/rt.err" &
+rt_pid=$!
+trap 'kill $rt_pid 2>/dev/null; kill $mpc_pid 2>/dev/null' INT TERM
+"$build/offboard/mpc/hrp2-mpc" --link="$link" --task whole_body_reaching --estimate-lag --lag 0.06 \
+  --csv "$out/mpc.csv" --status live --state-timeout 5 "${targets[@]}" 2> "$out/mpc.err" &
+mpc_pid=$!
+wait $rt_pid; rt_rc=$?
+kill -TERM $mpc_pid 2>/dev/null; wait $mpc_pid 2>/dev/null
+echo
+if [ $rt_rc -ne 0 ]; then echo "make run: hrp2-rt exited $rt_rc:"; cat "$out/rt.err"; exit 1; fi
+grep -E "^hrp2-mpc:" "$out/mpc.err" | tail -1
+sed -n '/hrp2-rt summary/,/RTSUMMARY/p' "$out/rt.txt" | grep -v RTSUMMARY
+"$build/tests/hil/eval/hrp2-hil-eval" --gt "$out/gt.csv" --mpc "$out/mpc.csv" --rt "$out/rt.csv" --rt-summary "$out/rt.txt" \
+  --targets "$out/targets.csv" --name main_job --mode wallclock --result run --report-only > "$out/summary.txt"
+grep -v "^RESULT" "$out/summary.txt"
+
+# Say so honestly when the solver could not keep up on this machine.
+solve=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next } NR > 2 { print $c["solve_ms"] }' "$out/mpc.csv" | sort -n |
+        awk '{ v[NR] = $1 } END { if (NR) print v[int((NR + 1) / 2)]; else print 0 }')
+lag=$(sed -n 's/.*lag_p50_ms=\([0-9.]*\).*/\1/p' "$out/summary.txt")
+trips=$(sed -n 's/.*trips stale=\([0-9]*\) exhausted=\([0-9]*\) peer-lost=\([0-9]*\).*/\1 \2 \3/p' "$out/rt.txt")
+rejected=$(sed -n 's/.*policies accepted [0-9]*, rejected \([^,]*\),.*/\1/p' "$out/rt.txt")
+echo "solver: median iteration ${solve} ms on ${cores} cores; policy lag p50 ${lag} ms (the paper: ~120 ms, 50 ms per iteration on 12 cores)"
+behind=0
+awk -v l="$lag" 'BEGIN { exit !(l > 150) }' && { echo "  the solver fell behind: the lag is longer than the paper's"; behind=1; }
+[ "$trips" != "0 0 0" ] && { echo "  the solver fell behind: the watchdog tripped (stale/exhausted/peer-lost = $trips)"; behind=1; }
+[ "$rejected" != "none" ] && { echo "  some policies were refused by the robot: $rejected"; behind=1; }
+[ $behind -eq 0 ] && echo "  the solver kept up: no watchdog trip, no refused policy"
+
+bash "$here/../pictures/figures.sh" "$out/rt.csv" "$out/mpc.csv" "$out/figures" --title "make run: whole-body reaching" > /dev/null 2> "$out/figures.err" &&
+  echo "figures: $out/figures/" || echo "figures: failed ($(head -1 "$out/figures.err"))"
+awk -F, -v o="$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next } NR == 2 { print $c["t_measured_s"] - $c["task_time_s"] }' "$out/mpc.csv")" \
+  'NR == 1 { print; next } { printf "%.3f,%s,%s,%s,%s\n", $1 + o, $2, $3, $4, $5 }' "$out/targets.csv" > "$out/targets_rt_clock.csv"
+HRP2_RENDER="$build/offboard/render/hrp2-render" bash "$here/../pictures/render.sh" --log "$out/rt.csv" --out "$out/frames" \
+  --targets "$out/targets_rt_clock.csv" --fps 10 --video "$out/run.mp4" > /dev/null 2> "$out/render.err" &&
+  echo "video: $out/run.mp4 (frames in $out/frames/)" || echo "video: not rendered ($(tail -1 "$out/render.err"))"
+grep '^RESULT run' "$out/summary.txt"
