@@ -226,6 +226,10 @@ Status MpcLoop::run(policy::StateSource& states, policy::PolicySink& sink, polic
     policy::RobotStateMsg newer;
     const bool superseded = warm_up && states.waitNewer(last_seq, newer, 0);
     if (r.seq != 0 && !superseded) sink.send(policy_);
+    // The robot held still during the warm-up: the task clock starts now,
+    // or time-based references (rate-limited targets, phases) would have run
+    // ahead and the first policy would lunge to catch up.
+    if (superseded) t0_ns_ = newer.stamp_ns;
     if (observer != nullptr) observer->onCycle(r, *this);
   }
   return {};

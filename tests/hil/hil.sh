@@ -8,6 +8,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 build=$1; out=$2; which=${3:-both}
 modes="lockstep wallclock"
 [ "$which" = both ] || modes=$which
+mkdir -p "$out"
 fails=0
 results=()
 for s in upper_body whole_body multi_contact; do

@@ -66,7 +66,7 @@ awk -v l="$lag" 'BEGIN { exit !(l > 150) }' && { echo "  the solver fell behind:
 
 bash "$here/../pictures/figures.sh" "$out/rt.csv" "$out/mpc.csv" "$out/figures" --title "make run: whole-body reaching" > /dev/null 2> "$out/figures.err" &&
   echo "figures: $out/figures/" || echo "figures: failed ($(head -1 "$out/figures.err"))"
-awk -F, -v o="$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next } NR == 2 { print $c["t_measured_s"] - $c["task_time_s"] }' "$out/mpc.csv")" \
+awk -F, -v o="$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next } NR > 1 { o = $c["t_measured_s"] - $c["task_time_s"] } END { print o }' "$out/mpc.csv")" \
   'NR == 1 { print; next } { printf "%.3f,%s,%s,%s,%s\n", $1 + o, $2, $3, $4, $5 }' "$out/targets.csv" > "$out/targets_rt_clock.csv"
 HRP2_RENDER="$build/offboard/render/hrp2-render" bash "$here/../pictures/render.sh" --log "$out/rt.csv" --out "$out/frames" \
   --targets "$out/targets_rt_clock.csv" --fps 10 --video "$out/run.mp4" > /dev/null 2> "$out/render.err" &&

@@ -106,7 +106,9 @@ Expected<Metrics> evaluate(const RunLogs& logs, const EvalOptions& opt) {
   auto c_meas = mpc.column("t_measured_s"), c_task = mpc.column("task_time_s");
   if (!c_meas) return c_meas.error();
   if (!c_task) return c_task.error();
-  const double origin = mpc.at(0, *c_meas) - mpc.at(0, *c_task);
+  // The solver restarts its task clock after a superseded warm-up: take the
+  // origin it used last.
+  const double origin = mpc.at(mpc.rows() - 1, *c_meas) - mpc.at(mpc.rows() - 1, *c_task);
 
   struct Col {
     const char* name;

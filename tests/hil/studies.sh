@@ -1,0 +1,111 @@
+#!/usr/bin/env bash
+# make studies: the paper's studies, reproduced in lockstep (exact lags).
+#  1. State prediction (Fig. 4): policy lag τ = 50, 100, 120 ms with the
+#     expected lag τ̄ = τ against τ̄ = 0; the control discontinuity at
+#     policy switches (largest |Δu| over the 12 leg joints at a switch
+#     tick) against the other ticks.
+#  2. State update (Fig. 3): τ = τ̄ = 100 ms, cycles starting from the
+#     measurement against from the previous plan (--no-state-update); the
+#     discontinuity on the 4 left-arm joints and the hand error.
+#  3. Tracking modes (II-F): feedback, feedforward, reference, by hand error.
+#  4. Model mismatch: plant mass +10 %, servo gains -20 %, joint friction
+#     2 Nm: which scenarios still pass.
+# Writes OUT/studies.md (the tables) and the comparison figures.
+# usage: studies.sh BUILD_DIR OUT_DIR
+set -uo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+build=$1; out=$2
+mkdir -p "$out"
+md="$out/studies.md"
+run() {  # run NAME SCENARIO DIR ARGS...
+  local scen=$1 dir=$2; shift 2
+  bash "$here/run_scenario.sh" "$scen" lockstep "$dir" --build "$build" --report-only "$@" > "$dir.txt" 2>&1
+  grep '^RESULT scenario' "$dir.txt" || echo "RESULT scenario name=$scen failed_to_run=1"
+}
+field() { sed -n 's/.*[ ]'"$1"'=\([^ ]*\).*/\1/p' <<< "$2"; }
+jumps() { awk -F, -v joints="$2" -v skip_s=1.0 -f "$here/switch_jumps.awk" "$1/rt.csv"; }
+
+{
+echo "# The paper's studies, reproduced ($(date -u +%F), $(nproc) cores, lockstep)"
+echo
+echo "Commands: \`make studies\` (tests/hil/studies.sh); each row is one run of"
+echo "\`tests/hil/run_scenario.sh SCENARIO lockstep DIR --build build ...\` with the arguments shown."
+echo
+echo "## 1. State prediction (Fig. 4): whole-body reaching, discontinuity of the 12 leg controls"
+echo
+echo "| policy lag τ | expected lag τ̄ | switches | mean \|Δu\| at a switch (mrad) | max at a switch | mean \|Δu\| other ticks | p99 other ticks | switch / other | hand error (cm) |"
+echo "|---|---|---|---|---|---|---|---|---|"
+} > "$md"
+for lag in 50 100 120; do
+  for tau in $lag 0; do
+    dir="$out/pred_lag${lag}_tau${tau}"
+    r=$(run whole_body "$dir" --lag-ms "$lag" --tau-ms "$tau")
+    read -r n ms mx mo po <<< "$(jumps "$dir" 0-11)"
+    ratio=$(awk -v a="$ms" -v b="$mo" 'BEGIN { printf "%.1f", (b > 0 ? a / b : 0) }')
+    echo "| $lag ms | $tau ms | $n | $ms | $mx | $mo | $po | $ratio | $(field hand_error_cm "$r") |" >> "$md"
+    echo "prediction lag=$lag tau=$tau: switches=$n switch_mean_mrad=$ms other_mean_mrad=$mo ratio=$ratio"
+  done
+done
+bash "$here/../pictures/figures.sh" "$out/pred_lag120_tau120/rt.csv" "$out/pred_lag120_tau120/mpc.csv" "$out/fig_prediction" \
+  --compare "$out/pred_lag120_tau0/rt.csv" --compare-mpc "$out/pred_lag120_tau0/mpc.csv" \
+  --labels "with state prediction, expected lag 0.12 s|without state prediction, expected lag 0 s" \
+  --title "whole-body reaching, policy lag 120 ms" > /dev/null 2>&1 || echo "(prediction figures failed)"
+
+{
+echo
+echo "## 2. State update (Fig. 3): upper-body reaching, τ = τ̄ = 100 ms, discontinuity of the 4 left-arm controls"
+echo
+echo "| cycles start from | switches | mean \|Δu\| at a switch (mrad) | max at a switch | mean other ticks | switch / other | hand error (cm) | tracking RMS (cm) |"
+echo "|---|---|---|---|---|---|---|---|"
+} >> "$md"
+for su in on off; do
+  dir="$out/state_update_$su"
+  extra=""; [ $su = off ] && extra="--no-state-update"
+  r=$(run upper_body "$dir" --lag-ms 100 --mpc-args "--reg-floor 1 $extra")
+  read -r n ms mx mo po <<< "$(jumps "$dir" 23-26)"
+  ratio=$(awk -v a="$ms" -v b="$mo" 'BEGIN { printf "%.1f", (b > 0 ? a / b : 0) }')
+  label="the measurement (state update)"; [ $su = off ] && label="the previous plan (no state update)"
+  echo "| $label | $n | $ms | $mx | $mo | $ratio | $(field hand_error_cm "$r") | $(field tracking_rms_cm "$r") |" >> "$md"
+  echo "state update $su: switch_mean_mrad=$ms other_mean_mrad=$mo hand_error_cm=$(field hand_error_cm "$r")"
+done
+bash "$here/../pictures/figures.sh" "$out/state_update_on/rt.csv" "$out/state_update_on/mpc.csv" "$out/fig_state_update" \
+  --compare "$out/state_update_off/rt.csv" --compare-mpc "$out/state_update_off/mpc.csv" \
+  --labels "with state update|without state update" --title "upper-body reaching, policy lag 100 ms" > /dev/null 2>&1 ||
+  echo "(state-update figures failed)"
+
+{
+echo
+echo "## 3. Tracking modes (II-F): whole-body reaching, τ = 40 ms"
+echo
+echo "| mode on the robot | hand error at holds (cm) | tracking RMS (cm) | feet slip (cm) | fell |"
+echo "|---|---|---|---|---|"
+} >> "$md"
+for mode in feedback feedforward reference; do
+  r=$(run whole_body "$out/tracking_$mode" --tracking "$mode")
+  echo "| $mode | $(field hand_error_cm "$r") | $(field tracking_rms_cm "$r") | $(field foot_slip_cm "$r") | $(field fell "$r") |" >> "$md"
+  echo "tracking $mode: $r"
+done
+
+{
+echo
+echo "## 4. Model mismatch (plant against the solver's model), τ = 40 ms: pass = every criterion of the scenario holds"
+echo
+echo "| plant | upper-body | whole-body | multi-contact |"
+echo "|---|---|---|---|"
+} >> "$md"
+for mm in "none:" "mass +10%:mass_scale=1.1" "servo gains -20%:gain_error=-0.2" "joint friction 2 Nm:friction_nm=2"; do
+  label=${mm%%:*}; sim=${mm#*:}
+  row="| $label |"
+  for s in upper_body whole_body multi_contact; do
+    dir="$out/mismatch_${s}_$(tr -c 'a-z0-9' _ <<< "$label")"
+    if [ -n "$sim" ]; then r=$(run "$s" "$dir" --sim "$sim"); else r=$(run "$s" "$dir"); fi
+    pass=$(field pass "$r")
+    [ "$pass" = 1 ] && cell="pass ($(field hand_error_cm "$r") cm)" || cell="FAIL ($(grep -h 'FAIL:' "$dir.txt" | head -1 | sed 's/^ *FAIL: //'))"
+    row="$row $cell |"
+    echo "mismatch '$label' $s: $r"
+  done
+  echo "$row" >> "$md"
+done
+echo
+echo "tables: $md"
+cat "$md"
