@@ -8,6 +8,8 @@
 #   make cross       cross-build the onboard targets into build-aarch64/, test under qemu
 #   make run         the main job (see README.md)
 #   make hil         the paper's experiments, lockstep and wall clock (RESULT lines)
+#   make studies     the paper's studies, tables in out/studies/studies.md
+#   make soak        10 min at 1 kHz beside cyclictest (SOAK_SECONDS)
 #   make bench       benchmarks (RESULT lines)
 #   make jitter      RT loop vs cyclictest latency (RESULT lines)
 SHELL := /bin/bash
@@ -18,8 +20,9 @@ CTEST_FLAGS ?= --output-on-failure
 
 RUN_SECONDS ?= 20
 JITTER_SECONDS ?= 10
+SOAK_SECONDS ?= 600
 
-.PHONY: all deps build test test-unit test-tsan cross run hil bench jitter clean
+.PHONY: all deps build test test-unit test-tsan cross run hil studies soak bench jitter clean
 
 all: build
 
@@ -58,6 +61,15 @@ run: build
 # The paper's experiments, lockstep and wall clock, with figures.
 hil: build
 	bash tests/hil/hil.sh $(BUILD) out/hil
+
+# The paper's studies (state prediction, state update, tracking modes,
+# model mismatch) in lockstep: out/studies/studies.md and figures.
+studies: build
+	bash tests/hil/studies.sh $(BUILD) out/studies
+
+# 10 minutes at 1 kHz on the wall clock beside cyclictest (issue 7 §5).
+soak: build
+	bash tests/jitter/soak.sh $(BUILD)/rt/app/hrp2-rt --seconds $(SOAK_SECONDS)
 
 # Each benchmark prints its own RESULT lines (see README.md, Figures).
 bench: build

@@ -9,16 +9,20 @@
 # checks only what cannot flake: both ran, the counts add up, zero RT
 # allocations and page faults.
 #
-# usage: jitter.sh HRP2_RT [--seconds S] [--smoke] [--rates "1000 200"] [--priority P]
+# With --concurrent both run at the same time, hrp2-rt pinned to CPU 0 and
+# cyclictest to CPU 1 (the soak: the same minutes of the same machine).
+#
+# usage: jitter.sh HRP2_RT [--seconds S] [--smoke] [--rates "1000 200"] [--priority P] [--concurrent]
 set -euo pipefail
 rt_bin=$1; shift
-seconds=10; smoke=0; rates="1000 200"; prio=80
+seconds=10; smoke=0; rates="1000 200"; prio=80; concurrent=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --seconds) seconds=$2; shift 2 ;;
     --smoke) smoke=1; seconds=1; shift ;;
     --rates) rates=$2; shift 2 ;;
     --priority) prio=$2; shift 2 ;;
+    --concurrent) concurrent=1; shift ;;
     *) echo "jitter.sh: unknown argument $1" >&2; exit 2 ;;
   esac
 done
@@ -31,10 +35,20 @@ field() { sed -n 's/.*[ ]'"$1"'=\([^ ]*\).*/\1/p' "$2" | head -n 1; }
 for rate in $rates; do
   period_us=$((1000000 / rate))
   loops=$((seconds * rate))
+  rt_pin=(); cyc_pin=()
+  if [ $concurrent -eq 1 ]; then rt_pin=(--cpu 0); cyc_pin=(-a 1); fi
+  if [ $concurrent -eq 1 ]; then
+    cyclictest -m -p"$prio" -i"$period_us" -l"$loops" -q -h 10000 "${cyc_pin[@]}" > "$tmp/cyc.txt" 2>&1 &
+    cyc_pid=$!
+  fi
   "$rt_bin" --hal=model --policy=wave:rate=50 --mode=feedback --rate="$rate" --duration="$seconds" \
-    --priority="$prio" -q > "$tmp/rt.txt" 2> "$tmp/rt.err" || { cat "$tmp/rt.err" >&2; echo "jitter.sh: hrp2-rt failed" >&2; exit 1; }
-  cyclictest -m -p"$prio" -i"$period_us" -l"$loops" -q -h 10000 > "$tmp/cyc.txt" 2>&1 ||
-    { cat "$tmp/cyc.txt" >&2; echo "jitter.sh: cyclictest failed" >&2; exit 1; }
+    --priority="$prio" "${rt_pin[@]}" -q > "$tmp/rt.txt" 2> "$tmp/rt.err" || { cat "$tmp/rt.err" >&2; echo "jitter.sh: hrp2-rt failed" >&2; exit 1; }
+  if [ $concurrent -eq 1 ]; then
+    wait $cyc_pid || { cat "$tmp/cyc.txt" >&2; echo "jitter.sh: cyclictest failed" >&2; exit 1; }
+  else
+    cyclictest -m -p"$prio" -i"$period_us" -l"$loops" -q -h 10000 > "$tmp/cyc.txt" 2>&1 ||
+      { cat "$tmp/cyc.txt" >&2; echo "jitter.sh: cyclictest failed" >&2; exit 1; }
+  fi
   grep -q 'warning' "$tmp/rt.err" && sed 's/^/  /' "$tmp/rt.err"
 
   s="$tmp/rt.txt"
@@ -58,7 +72,7 @@ for rate in $rates; do
   missed=$(field missed "$s"); allocs=$(field allocs "$s"); minflt=$(field minflt "$s"); majflt=$(field majflt "$s")
   overruns=$(field overruns "$s")
   ratio=$(awk -v a="$r_p99" -v b="$c_p99" 'BEGIN { printf "%.2f", (b > 0 ? a / b : 0) }')
-  echo "jitter @ ${rate} Hz, ${seconds} s, SCHED_FIFO ${prio}:"
+  echo "jitter @ ${rate} Hz, ${seconds} s, SCHED_FIFO ${prio}$([ $concurrent -eq 1 ] && echo ", concurrently: hrp2-rt on CPU 0, cyclictest on CPU 1"):"
   echo "  hrp2-rt    wakeup us: p50 $r_p50  p99 $r_p99  p99.9 $r_p999  max $r_max  (ticks $ticks, overruns $overruns, missed $missed)"
   echo "  cyclictest wakeup us: p50 $c_p50  p99 $c_p99  p99.9 $c_p999  max $c_max  (loops $c_n)"
   echo "  tick compute us: p50 $t_p50  p99.9 $t_p999; RT allocations $allocs, page faults after warm-up $minflt/$majflt"
