@@ -13,8 +13,8 @@
 // of τ (rounded up to the control period). A refused policy answers the
 // request too (the robot goes on with the plan it has, as it would on
 // hardware). If no answer comes within `give_up_real_ns` of real time (a
-// dead solver), the gate stops holding time, counts it, and the watchdog
-// takes over in simulated time. The publisher thread asks shouldPublish();
+// dead solver), the gate stops holding time until the next answer, counts
+// it, and the watchdog takes over in simulated time. The publisher thread asks shouldPublish();
 // the receiver reports answered(); the RT thread's clock asks allows().
 // All lock-free.
 #pragma once
@@ -63,7 +63,8 @@ class LockstepCadence final : public TimeGate {
   std::atomic<std::int64_t> request_real_ns_{0};  // real time the request went out
   mutable std::atomic<std::uint64_t> given_up_{0};
   std::atomic<std::int64_t> request_ns_{INT64_MIN};  // the outstanding measurement instant
-  mutable std::atomic<bool> answered_{true};  // allows() sets it when giving up
+  std::atomic<bool> answered_{true};
+  mutable std::atomic<bool> solver_gone_{false};  // set by allows() when giving up, cleared by an answer
   std::atomic<std::uint64_t> requests_{0};
 };
 

@@ -5,6 +5,7 @@
 #include <map>
 #include <mutex>
 
+#include "drivers/dds/qos.h"
 #include "drivers/dds/raw_cdr_type.h"
 #include "drivers/dds/wire_types.h"
 
@@ -172,6 +173,26 @@ Expected<dds_entity_t> Participant::rawTopic(Topic t) {
     }
   }
   return slot;
+}
+
+Expected<dds_entity_t> Participant::createReader(Topic t) {
+  auto tp = rawTopic(t);
+  if (!tp) return tp.error();
+  dds_qos_t* q = readerQos(t, options_);
+  const dds_entity_t r = dds_create_reader(pp_, *tp, q, nullptr);
+  dds_delete_qos(q);
+  if (r < 0) return makeError(ddsError(std::string("dds link: reader of ") + topicName(t), r));
+  return r;
+}
+
+Expected<dds_entity_t> Participant::createWriter(Topic t) {
+  auto tp = typedTopic(t);
+  if (!tp) return tp.error();
+  dds_qos_t* q = writerQos(t, options_);
+  const dds_entity_t w = dds_create_writer(pp_, *tp, q, nullptr);
+  dds_delete_qos(q);
+  if (w < 0) return makeError(ddsError(std::string("dds link: writer of ") + topicName(t), w));
+  return w;
 }
 
 }  // namespace hrp2::dds

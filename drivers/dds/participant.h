@@ -41,6 +41,10 @@ class Participant {
   // Topics as the generated type / as raw bytes (created on first use).
   Expected<dds_entity_t> typedTopic(Topic t);
   Expected<dds_entity_t> rawTopic(Topic t);
+  // Endpoints with the topic's QoS (qos.h): readers take raw bytes (the
+  // codecs decode and count refusals), writers the generated type.
+  Expected<dds_entity_t> createReader(Topic t);
+  Expected<dds_entity_t> createWriter(Topic t);
 
  private:
   explicit Participant(const DdsOptions& o) : options_(o) {}

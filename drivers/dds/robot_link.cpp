@@ -15,26 +15,6 @@ using policy::SourceEvent;
 namespace {
 constexpr std::uint32_t kPolicyStatusMask = DDS_REQUESTED_DEADLINE_MISSED_STATUS | DDS_LIVELINESS_CHANGED_STATUS |
                                             DDS_SUBSCRIPTION_MATCHED_STATUS | DDS_REQUESTED_INCOMPATIBLE_QOS_STATUS;
-
-Expected<dds_entity_t> makeReader(Participant& p, Topic t) {
-  auto tp = p.rawTopic(t);
-  if (!tp) return tp.error();
-  dds_qos_t* q = readerQos(t, p.options());
-  const dds_entity_t r = dds_create_reader(p.handle(), *tp, q, nullptr);
-  dds_delete_qos(q);
-  if (r < 0) return makeError(ddsError(std::string("dds link: reader of ") + topicName(t), r));
-  return r;
-}
-
-Expected<dds_entity_t> makeWriter(Participant& p, Topic t) {
-  auto tp = p.typedTopic(t);
-  if (!tp) return tp.error();
-  dds_qos_t* q = writerQos(t, p.options());
-  const dds_entity_t w = dds_create_writer(p.handle(), *tp, q, nullptr);
-  dds_delete_qos(q);
-  if (w < 0) return makeError(ddsError(std::string("dds link: writer of ") + topicName(t), w));
-  return w;
-}
 }  // namespace
 
 Expected<std::unique_ptr<DdsRobotLink>> DdsRobotLink::create(const DdsOptions& options) {
@@ -49,16 +29,16 @@ Expected<std::unique_ptr<DdsRobotLink>> DdsRobotLink::create(const DdsOptions& o
 
 Status DdsRobotLink::init() {
   Participant& p = *pp_;
-  auto pr = makeReader(p, Topic::kPolicy);
+  auto pr = p.createReader(Topic::kPolicy);
   if (!pr) return pr.error();
   policy_reader_ = *pr;
-  auto hr = makeReader(p, Topic::kSolverHeartbeat);
+  auto hr = p.createReader(Topic::kSolverHeartbeat);
   if (!hr) return hr.error();
   hb_reader_ = *hr;
-  auto sw = makeWriter(p, Topic::kState);
+  auto sw = p.createWriter(Topic::kState);
   if (!sw) return sw.error();
   state_writer_ = *sw;
-  auto hw = makeWriter(p, Topic::kRobotHeartbeat);
+  auto hw = p.createWriter(Topic::kRobotHeartbeat);
   if (!hw) return hw.error();
   hb_writer_ = *hw;
 

@@ -9,27 +9,6 @@
 
 namespace hrp2::dds {
 
-namespace {
-Expected<dds_entity_t> reader(Participant& p, Topic t) {
-  auto tp = p.rawTopic(t);
-  if (!tp) return tp.error();
-  dds_qos_t* q = readerQos(t, p.options());
-  const dds_entity_t r = dds_create_reader(p.handle(), *tp, q, nullptr);
-  dds_delete_qos(q);
-  if (r < 0) return makeError(ddsError(std::string("dds link: reader of ") + topicName(t), r));
-  return r;
-}
-Expected<dds_entity_t> writer(Participant& p, Topic t) {
-  auto tp = p.typedTopic(t);
-  if (!tp) return tp.error();
-  dds_qos_t* q = writerQos(t, p.options());
-  const dds_entity_t w = dds_create_writer(p.handle(), *tp, q, nullptr);
-  dds_delete_qos(q);
-  if (w < 0) return makeError(ddsError(std::string("dds link: writer of ") + topicName(t), w));
-  return w;
-}
-}  // namespace
-
 Expected<std::unique_ptr<DdsSolverLink>> DdsSolverLink::create(const DdsOptions& options) {
   DdsOptions o = options;
   if (o.identity.empty()) o.identity = "solver";
@@ -42,19 +21,19 @@ Expected<std::unique_ptr<DdsSolverLink>> DdsSolverLink::create(const DdsOptions&
 
 Status DdsSolverLink::init() {
   Participant& p = *pp_;
-  auto sr = reader(p, Topic::kState);
+  auto sr = p.createReader(Topic::kState);
   if (!sr) return sr.error();
   state_reader_ = *sr;
-  auto tr = reader(p, Topic::kTarget);
+  auto tr = p.createReader(Topic::kTarget);
   if (!tr) return tr.error();
   target_reader_ = *tr;
-  auto hr = reader(p, Topic::kRobotHeartbeat);
+  auto hr = p.createReader(Topic::kRobotHeartbeat);
   if (!hr) return hr.error();
   hb_reader_ = *hr;
-  auto pw = writer(p, Topic::kPolicy);
+  auto pw = p.createWriter(Topic::kPolicy);
   if (!pw) return pw.error();
   policy_writer_ = *pw;
-  auto hw = writer(p, Topic::kSolverHeartbeat);
+  auto hw = p.createWriter(Topic::kSolverHeartbeat);
   if (!hw) return hw.error();
   hb_writer_ = *hw;
 

@@ -12,12 +12,9 @@ Expected<std::unique_ptr<DdsTargetWriter>> DdsTargetWriter::create(const DdsOpti
   auto p = Participant::create(o);
   if (!p) return p.error();
   std::unique_ptr<DdsTargetWriter> w(new DdsTargetWriter(std::move(*p)));
-  auto tp = w->pp_->typedTopic(Topic::kTarget);
-  if (!tp) return tp.error();
-  dds_qos_t* q = writerQos(Topic::kTarget, o);
-  w->writer_ = dds_create_writer(w->pp_->handle(), *tp, q, nullptr);
-  dds_delete_qos(q);
-  if (w->writer_ < 0) return makeError(ddsError("dds link: writer of rt/hrp2/target", w->writer_));
+  auto writer = w->pp_->createWriter(Topic::kTarget);
+  if (!writer) return writer.error();
+  w->writer_ = *writer;
   return w;
 }
 

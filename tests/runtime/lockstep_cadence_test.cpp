@@ -122,8 +122,12 @@ TEST(LockstepCadence, GivesUpOnADeadSolverAfterItsRealTimeout) {
   std::this_thread::sleep_for(std::chrono::milliseconds(10));
   EXPECT_TRUE(c.allows(105 * kMs));  // no answer for 2 ms of real time: stop holding
   EXPECT_EQ(c.givenUp(), 1u);
-  EXPECT_TRUE(c.shouldPublish(105 * kMs));  // and the cadence goes on
-  EXPECT_TRUE(c.awaitingAnswer());
+  EXPECT_TRUE(c.allows(500 * kMs));  // not per request: time runs free while the solver is gone
+  EXPECT_TRUE(c.shouldPublish(105 * kMs));  // the instants go on
+  EXPECT_TRUE(c.shouldPublish(205 * kMs));
+  c.answered(205 * kMs);  // the solver is back: the gate holds again
+  EXPECT_TRUE(c.shouldPublish(305 * kMs));
+  EXPECT_FALSE(c.allows(405 * kMs));
 }
 
 }  // namespace
