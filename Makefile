@@ -74,6 +74,7 @@ soak: build
 # Each benchmark prints its own RESULT lines (see README.md, Figures).
 bench: build
 	$(BUILD)/tests/bench/rt_bench
+	$(BUILD)/tests/solver/solver_bench --threads=1,2
 	$(BUILD)/tests/can/hrp2-can-bench
 	$(BUILD)/tests/dds/hrp2-dds-bench
 	$(BUILD)/tests/sim/sim_speed_bench

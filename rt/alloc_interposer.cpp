@@ -4,6 +4,7 @@
 // binaries and hrp2-rt. Each entry point notes the call with alloc_guard and
 // forwards to glibc's own implementation (__libc_*). Not used with
 // ThreadSanitizer or AddressSanitizer, which interpose these themselves.
+#include <cerrno>
 #include <cstddef>
 #include <cstring>
 #include <new>
@@ -54,7 +55,7 @@ void* aligned_alloc(std::size_t align, std::size_t n) {
 int posix_memalign(void** out, std::size_t align, std::size_t n) {
   ag::noteAllocation();
   void* p = __libc_memalign(align, n);
-  if (p == nullptr) return 12;  // ENOMEM
+  if (p == nullptr) return ENOMEM;
   *out = p;
   return 0;
 }

@@ -127,8 +127,7 @@ Expected<std::unique_ptr<policy::PolicySource>> makeBuiltinPolicySource(std::str
     return std::unique_ptr<policy::PolicySource>(std::make_unique<FileSource>(
         clock, std::move(policies.value()), loop, static_cast<std::int64_t>(*lag * 1e6)));
   }
-  return makeError("unknown policy source '" + std::string(name) + "' (none, wave, file" +
-                   std::string(") — see hrp2-rt --help"));
+  return makeError("unknown policy source '" + std::string(name) + "' (none, wave, file; see hrp2-rt --help)");
 }
 
 }  // namespace hrp2::rt

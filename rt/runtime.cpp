@@ -163,7 +163,8 @@ bool Runtime::tick(const TickInfo& info) noexcept {
   last_cmd_ = cmd_.q;
 
   rec_.tick = info.index;
-  rec_.stamp_ns = frame_.stamp_ns != 0 ? frame_.stamp_ns : now;
+  // A failed read leaves the frame stale: stamp the record with the clock.
+  rec_.stamp_ns = rs == hal::IoStatus::kOk && frame_.stamp_ns != 0 ? frame_.stamp_ns : now;
   rec_.q = x_.q;
   rec_.v = x_.v;
   rec_.base_measured = x_.has_pose && x_.has_orientation;

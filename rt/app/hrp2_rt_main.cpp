@@ -101,8 +101,9 @@ int main(int argc, char** argv) {
   cfg.receiver.limits.max_age_ns = static_cast<std::int64_t>(max_age_ms * 1e6);
   cfg.publisher.state_every = state_every;
   cfg.publisher.log_path = log_path;
-  const bool link_source = policy_spec == "dds" || policy_spec.rfind("dds:", 0) == 0;
-  if (clock_text == "lockstep" && link_source) cfg.lockstep_lag_ns = static_cast<std::int64_t>(lockstep_lag_ms * 1e6);
+  if (clock_text == "lockstep" && rt::isDdsSpec(policy_spec)) {
+    cfg.lockstep_lag_ns = static_cast<std::int64_t>(lockstep_lag_ms * 1e6);
+  }
 
   hal::BackendContext ctx{clock.get(), cfg.loop.period_ns};
   auto backend = registry.create(hal_spec, ctx);

@@ -14,9 +14,7 @@
 #endif
 
 namespace hrp2::rt {
-namespace {
-bool isDds(std::string_view spec) { return spec == "dds" || spec.rfind("dds:", 0) == 0; }
-}  // namespace
+bool isDdsSpec(std::string_view spec) { return spec == "dds" || spec.rfind("dds:", 0) == 0; }
 
 void registerBuiltinBackends(hal::Registry& registry) {
   hal::registerModelBackend(registry);
@@ -47,7 +45,7 @@ std::string stateSinkHelp() {
 std::variant<RobotLinks, LinkError> makeRobotLinks(std::string_view policy_spec, std::string_view state_spec,
                                                    Clock& clock) {
   RobotLinks links;
-  const bool dds_policy = isDds(policy_spec), dds_state = isDds(state_spec);
+  const bool dds_policy = isDdsSpec(policy_spec), dds_state = isDdsSpec(state_spec);
   if (!dds_state && state_spec != "none") {
     return LinkError{2, "unknown state sink '" + std::string(state_spec) + "' (" + stateSinkHelp() + ")"};
   }

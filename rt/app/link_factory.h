@@ -29,6 +29,8 @@ struct RobotLinks {
   std::function<void()> close;            // wakes blocked link calls at shutdown
 };
 
+// True for "dds" and "dds:..." (a link to a solver in another process).
+bool isDdsSpec(std::string_view spec);
 std::string policySourceHelp();
 std::string stateSinkHelp();
 // Exit-code class of a failure: 2 for a malformed spec, 3 for one that could not start.

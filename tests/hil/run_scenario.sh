@@ -81,9 +81,11 @@ set -e
 kill -TERM $mpc_pid 2>/dev/null || true
 wait $mpc_pid 2>/dev/null || true
 trap - EXIT
-if [ $rt_rc -ne 0 ]; then
-  echo "run_scenario.sh: hrp2-rt exited $rt_rc"; cat "$out/rt.err"; tail -5 "$out/mpc.txt"; exit 1
+# Exit 4: the run ended in a HAL fault (the plant fell): judged below like any run.
+if [ $rt_rc -ne 0 ] && [ $rt_rc -ne 4 ]; then
+  echo "run_scenario.sh: hrp2-rt exited $rt_rc"; tail -3 "$out/rt.err"; tail -5 "$out/mpc.txt"; exit 1
 fi
+[ $rt_rc -eq 4 ] && grep -h "HAL fault" "$out/rt.txt" | sed 's/^ */  hrp2-rt: /' 
 grep -h "hrp2-mpc:" "$out/mpc.txt" | tail -2 || true
 "$build/tests/hil/eval/hrp2-hil-eval" --gt "$out/gt.csv" --mpc "$out/mpc.csv" --rt "$out/rt.csv" \
   --rt-summary "$out/rt.txt" --targets "$out/targets.csv" --name "$name" --mode "$mode" $zero $EVAL_ARGS $eval_extra $report
