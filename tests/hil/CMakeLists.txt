@@ -13,3 +13,8 @@ foreach(_s IN ITEMS upper_body whole_body multi_contact)
             ${CMAKE_CURRENT_BINARY_DIR}/out/${_s}_lockstep --build ${PROJECT_BINARY_DIR})
   set_tests_properties(hil_${_s}_lockstep PROPERTIES LABELS hil TIMEOUT 300)
 endforeach()
+
+# The dead-solver path over real DDS with the real runtime (wall clock).
+add_test(NAME hil_kill_restart_solver
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_restart_test.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/out/kill_restart)
+set_tests_properties(hil_kill_restart_solver PROPERTIES LABELS hil TIMEOUT 120 RUN_SERIAL TRUE)

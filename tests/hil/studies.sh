@@ -10,7 +10,8 @@
 #  3. Tracking modes (II-F): feedback, feedforward, reference, by hand error.
 #  4. Model mismatch: plant mass +10 %, servo gains -20 %, joint friction
 #     2 Nm: which scenarios still pass.
-# Writes OUT/studies.md (the tables) and the comparison figures.
+# Writes OUT/studies.md (the tables) and the comparison figures. A run that
+# ends with the robot fallen counts its switches only until the fall.
 # usage: studies.sh BUILD_DIR OUT_DIR
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -33,8 +34,8 @@ echo "\`tests/hil/run_scenario.sh SCENARIO lockstep DIR --build build ...\` with
 echo
 echo "## 1. State prediction (Fig. 4): whole-body reaching, discontinuity of the 12 leg controls"
 echo
-echo "| policy lag τ | expected lag τ̄ | switches | mean \|Δu\| at a switch (mrad) | max at a switch | mean \|Δu\| other ticks | p99 other ticks | switch / other | hand error (cm) |"
-echo "|---|---|---|---|---|---|---|---|---|"
+echo "| policy lag τ | expected lag τ̄ | switches | mean \|Δu\| at a switch (mrad) | max at a switch | mean \|Δu\| other ticks | p99 other ticks | switch / other | hand error (cm) | fell |"
+echo "|---|---|---|---|---|---|---|---|---|---|"
 } > "$md"
 for lag in 50 100 120; do
   for tau in $lag 0; do
@@ -42,7 +43,7 @@ for lag in 50 100 120; do
     r=$(run whole_body "$dir" --lag-ms "$lag" --tau-ms "$tau")
     read -r n ms mx mo po <<< "$(jumps "$dir" 0-11)"
     ratio=$(awk -v a="$ms" -v b="$mo" 'BEGIN { printf "%.1f", (b > 0 ? a / b : 0) }')
-    echo "| $lag ms | $tau ms | $n | $ms | $mx | $mo | $po | $ratio | $(field hand_error_cm "$r") |" >> "$md"
+    echo "| $lag ms | $tau ms | $n | $ms | $mx | $mo | $po | $ratio | $(field hand_error_cm "$r") | $(field fell "$r") |" >> "$md"
     echo "prediction lag=$lag tau=$tau: switches=$n switch_mean_mrad=$ms other_mean_mrad=$mo ratio=$ratio"
   done
 done
@@ -55,17 +56,17 @@ bash "$here/../pictures/figures.sh" "$out/pred_lag120_tau120/rt.csv" "$out/pred_
 echo
 echo "## 2. State update (Fig. 3): upper-body reaching, τ = τ̄ = 100 ms, discontinuity of the 4 left-arm controls"
 echo
-echo "| cycles start from | switches | mean \|Δu\| at a switch (mrad) | max at a switch | mean other ticks | switch / other | hand error (cm) | tracking RMS (cm) |"
-echo "|---|---|---|---|---|---|---|---|"
+echo "| cycles start from | switches | mean \|Δu\| at a switch (mrad) | max at a switch | mean other ticks | switch / other | hand error (cm) | tracking RMS (cm) | fell |"
+echo "|---|---|---|---|---|---|---|---|---|"
 } >> "$md"
 for su in on off; do
   dir="$out/state_update_$su"
   extra=""; [ $su = off ] && extra="--no-state-update"
-  r=$(run upper_body "$dir" --lag-ms 100 --mpc-args "--reg-floor 1 $extra")
+  r=$(run upper_body "$dir" --lag-ms 100 --mpc-args "$extra")
   read -r n ms mx mo po <<< "$(jumps "$dir" 23-26)"
   ratio=$(awk -v a="$ms" -v b="$mo" 'BEGIN { printf "%.1f", (b > 0 ? a / b : 0) }')
   label="the measurement (state update)"; [ $su = off ] && label="the previous plan (no state update)"
-  echo "| $label | $n | $ms | $mx | $mo | $ratio | $(field hand_error_cm "$r") | $(field tracking_rms_cm "$r") |" >> "$md"
+  echo "| $label | $n | $ms | $mx | $mo | $ratio | $(field hand_error_cm "$r") | $(field tracking_rms_cm "$r") | $(field fell "$r") |" >> "$md"
   echo "state update $su: switch_mean_mrad=$ms other_mean_mrad=$mo hand_error_cm=$(field hand_error_cm "$r")"
 done
 bash "$here/../pictures/figures.sh" "$out/state_update_on/rt.csv" "$out/state_update_on/mpc.csv" "$out/fig_state_update" \
