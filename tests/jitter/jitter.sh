@@ -28,6 +28,13 @@ while [ $# -gt 0 ]; do
 done
 command -v cyclictest >/dev/null || { echo "jitter.sh: cyclictest not found (package rt-tests; run make deps)" >&2; exit 2; }
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+# cyclictest at the same SCHED_FIFO priority as hrp2-rt when the system
+# allows it; otherwise (no privileges) both run SCHED_OTHER and we say so.
+cyc_rt=(-m -p"$prio")
+if ! cyclictest "${cyc_rt[@]}" -i1000 -l2 -q > /dev/null 2>&1; then
+  echo "jitter.sh: warning: cyclictest cannot use SCHED_FIFO here: both run SCHED_OTHER" >&2
+  cyc_rt=()
+fi
 fails=0
 check() { if ! eval "$1"; then echo "jitter smoke: FAILED: $2" >&2; fails=$((fails + 1)); fi; }
 field() { sed -n 's/.*[ ]'"$1"'=\([^ ]*\).*/\1/p' "$2" | head -n 1; }
@@ -38,7 +45,7 @@ for rate in $rates; do
   rt_pin=(); cyc_pin=()
   if [ $concurrent -eq 1 ]; then rt_pin=(--cpu 0); cyc_pin=(-a 1); fi
   if [ $concurrent -eq 1 ]; then
-    cyclictest -m -p"$prio" -i"$period_us" -l"$loops" -q -h 10000 "${cyc_pin[@]}" > "$tmp/cyc.txt" 2>&1 &
+    cyclictest "${cyc_rt[@]}" -i"$period_us" -l"$loops" -q -h 10000 "${cyc_pin[@]}" > "$tmp/cyc.txt" 2>&1 &
     cyc_pid=$!
   fi
   "$rt_bin" --hal=model --policy=wave:rate=50 --mode=feedback --rate="$rate" --duration="$seconds" \
@@ -46,7 +53,7 @@ for rate in $rates; do
   if [ $concurrent -eq 1 ]; then
     wait $cyc_pid || { cat "$tmp/cyc.txt" >&2; echo "jitter.sh: cyclictest failed" >&2; exit 1; }
   else
-    cyclictest -m -p"$prio" -i"$period_us" -l"$loops" -q -h 10000 > "$tmp/cyc.txt" 2>&1 ||
+    cyclictest "${cyc_rt[@]}" -i"$period_us" -l"$loops" -q -h 10000 > "$tmp/cyc.txt" 2>&1 ||
       { cat "$tmp/cyc.txt" >&2; echo "jitter.sh: cyclictest failed" >&2; exit 1; }
   fi
   grep -q 'warning' "$tmp/rt.err" && sed 's/^/  /' "$tmp/rt.err"
