@@ -123,8 +123,10 @@ int main(int argc, char** argv) {
   // Medians of 5 repetitions unless the caller says otherwise.
   std::vector<char*> args(argv, argv + argc);
   std::string reps = "--benchmark_repetitions=5", agg = "--benchmark_report_aggregates_only=true";
+  std::string plain = "--benchmark_color=false";  // RESULT lines must start their line
   args.push_back(reps.data());
   args.push_back(agg.data());
+  args.push_back(plain.data());
   int n = static_cast<int>(args.size());
   benchmark::Initialize(&n, args.data());
   Capture reporter;
