@@ -59,13 +59,18 @@ for rate in $rates; do
   grep -q 'warning' "$tmp/rt.err" && sed 's/^/  /' "$tmp/rt.err"
 
   s="$tmp/rt.txt"
-  # cyclictest histogram -> p50/p99/p99.9 (bin upper edge in us, like hrp2-rt's)
+  # cyclictest histogram -> p50/p99/p99.9 (bin upper edge in us, like
+  # hrp2-rt's). Samples beyond the last bin ("Histogram Overflows") count
+  # too, at the run's max latency, as hrp2-rt's overflow bin does.
   read -r c_n c_p50 c_p99 c_p999 < <(awk '
     /^[0-9]+ +[0-9]+$/ { bin = $1 + 0; n = $2 + 0; h[bin] = n; tot += n; if (bin > maxbin) maxbin = bin }
+    /^# Histogram Overflows:/ { over = $4 + 0 }
+    /^# Max Latencies:/ { mx = $4 + 0 }
     END {
+      tot += over
       q[1] = 0.5; q[2] = 0.99; q[3] = 0.999; out = tot
       for (k = 1; k <= 3; k++) {
-        rank = int(tot * q[k] + 0.5); if (rank < 1) rank = 1; seen = 0; v = maxbin
+        rank = int(tot * q[k] + 0.5); if (rank < 1) rank = 1; seen = 0; v = mx
         for (b = 0; b <= maxbin; b++) { seen += h[b]; if (seen >= rank) { v = b + 1; break } }
         out = out " " v
       }
