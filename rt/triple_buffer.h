@@ -12,23 +12,48 @@
 // relaxed load. The reader always sees the latest complete publish; values
 // published between two reads are skipped, never torn. Slots are allocated
 // once at construction; publish and read never allocate.
+//
+// Two storages, one protocol: TripleBuffer<T> keeps its slots on the heap
+// (large policies); InlineTripleBuffer<T> keeps them inside the object, so a
+// trivially copyable T can live in memory shared between two processes
+// (drivers/simlink: the simulated robot in its own process). The byte is a
+// lock-free atomic, which is address-free and so valid across processes.
 #pragma once
 
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <type_traits>
 
 namespace hrp2::rt {
 
+namespace detail {
 template <class T>
-class TripleBuffer {
+struct HeapSlots {
+  std::unique_ptr<T[]> p = std::make_unique<T[]>(3);
+  T& operator[](int i) noexcept { return p[i]; }
+  const T& operator[](int i) const noexcept { return p[i]; }
+};
+template <class T>
+struct InlineSlots {
+  static_assert(std::is_trivially_copyable_v<T>, "inline slots may be shared between processes: T must be trivially copyable");
+  T s[3]{};
+  T& operator[](int i) noexcept { return s[i]; }
+  const T& operator[](int i) const noexcept { return s[i]; }
+};
+}  // namespace detail
+
+template <class T, class Slots>
+class BasicTripleBuffer {
+  static_assert(std::atomic<std::uint8_t>::is_always_lock_free);
+
  public:
-  TripleBuffer() : slots_(std::make_unique<T[]>(3)) {}
-  explicit TripleBuffer(const T& init) : TripleBuffer() {
+  BasicTripleBuffer() = default;
+  explicit BasicTripleBuffer(const T& init) {
     for (int i = 0; i < 3; ++i) slots_[i] = init;
   }
-  TripleBuffer(const TripleBuffer&) = delete;
-  TripleBuffer& operator=(const TripleBuffer&) = delete;
+  BasicTripleBuffer(const BasicTripleBuffer&) = delete;
+  BasicTripleBuffer& operator=(const BasicTripleBuffer&) = delete;
 
   // --- writer side (one thread) ---
   // The slot the writer owns: fill it, then publish().
@@ -53,10 +78,15 @@ class TripleBuffer {
  private:
   static constexpr std::uint8_t kNew = 0x4;
   static constexpr std::uint8_t kIndexMask = 0x3;
-  std::unique_ptr<T[]> slots_;
+  Slots slots_;
   alignas(64) std::uint8_t in_ = 0;            // writer-owned
   alignas(64) std::uint8_t out_ = 1;           // reader-owned
   alignas(64) std::atomic<std::uint8_t> back_{2};
 };
+
+template <class T>
+using TripleBuffer = BasicTripleBuffer<T, detail::HeapSlots<T>>;
+template <class T>
+using InlineTripleBuffer = BasicTripleBuffer<T, detail::InlineSlots<T>>;
 
 }  // namespace hrp2::rt
