@@ -1,6 +1,8 @@
 # drivers/: hardware and link backends, one folder each.
 #   can/  SocketCAN + CiA 402 (onboard)     dds/  Cyclone DDS link (both sides)
-#   sim/  MuJoCo plant HAL backend (offboard only: links MuJoCo)
+#   sim/  MuJoCo plant HAL backend and hrp2-sim (offboard only: links MuJoCo)
+#   simlink/  shared memory between hrp2-rt (--hal=shm) and hrp2-sim (both sides)
+add_subdirectory(simlink)
 if(HRP2_WITH_CAN AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/can/CMakeLists.txt)
   add_subdirectory(can)
 endif()

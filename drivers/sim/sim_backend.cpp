@@ -16,7 +16,15 @@ timespec toTimespec(std::int64_t t_ns) {
 }  // namespace
 
 SimBackend::SimBackend(const SimConfig& cfg, const hal::BackendContext& ctx, bool lockstep)
-    : cfg_(cfg), ctx_(ctx), lockstep_(lockstep), sample_period_ns_(ctx.control_period_ns) {}
+    : cfg_(cfg),
+      ctx_(ctx),
+      lockstep_(lockstep),
+      sample_period_ns_(ctx.control_period_ns),
+      own_exchange_(std::make_unique<simlink::PlantExchange>()),
+      exchange_(own_exchange_.get()) {}
+
+SimBackend::SimBackend(const SimConfig& cfg, const hal::BackendContext& ctx, simlink::PlantExchange& exchange)
+    : cfg_(cfg), ctx_(ctx), lockstep_(false), sample_period_ns_(ctx.control_period_ns), exchange_(&exchange) {}
 
 SimBackend::~SimBackend() {
   stopPhysics();
@@ -28,36 +36,38 @@ Status SimBackend::onConfigure() {
   if (!plant) return plant.error();
   plant_ = std::move(plant.value());
   if (Status st = log_.start(cfg_.log_path); !st) return st;
-  t0_ns_ = ctx_.clock->nowNs();
-  next_sample_t_ = 0.0;
-  failure_sampled_ = false;
-  // First frame before any step: the robot standing in half-sitting.
-  sampleGroundTruth();
-  produce(lock_out_);
-  sensor_tb_.writeSlot() = lock_out_;
-  sensor_tb_.publish();
+  publishFirstFrame();
   if (!lockstep_) startPhysics();
   return Status::Ok();
 }
 
-Status SimBackend::onRecover() {
+// Plant time 0 is now; the first frame (before any step) is the robot
+// standing in half-sitting.
+void SimBackend::publishFirstFrame() {
+  t0_ns_ = ctx_.clock->nowNs();
+  next_sample_t_ = 0.0;
+  failure_sampled_ = false;
+  sampleGroundTruth();
+  produce(lock_out_);
+  exchange_->publishOutput(lock_out_);
+}
+
+Status SimBackend::onRecover() { return resetPlant(); }
+
+Status SimBackend::resetPlant() {
   stopPhysics();
   plant_->reset();
-  t0_ns_ = ctx_.clock->nowNs();
-  next_sample_t_ = 0.0;
-  failure_sampled_ = false;
-  sampleGroundTruth();
-  produce(lock_out_);
-  sensor_tb_.writeSlot() = lock_out_;
-  sensor_tb_.publish();
+  publishFirstFrame();
   if (!lockstep_) startPhysics();
   return Status::Ok();
 }
 
-void SimBackend::produce(PlantOutput& out) noexcept {
+void SimBackend::produce(simlink::PlantOutput& out) noexcept {
   plant_->sense(out.frame);
   out.frame.stamp_ns = clockTime(plant_->time());
-  out.health = plant_->health();
+  out.step = plant_->steps();
+  out.health = static_cast<std::uint8_t>(plant_->health());
+  if (out.health != 0) simlink::setFailure(out, plant_->failure());
 }
 
 void SimBackend::sampleGroundTruth() noexcept {
@@ -74,9 +84,9 @@ void SimBackend::sampleGroundTruth() noexcept {
   failure_sampled_ = failed;
 }
 
-hal::IoStatus SimBackend::reportHealth(PlantHealth h) noexcept {
-  if (h == PlantHealth::kOk) return hal::IoStatus::kOk;
-  raiseFault(hal::FaultCause::kPlant, -1, static_cast<std::uint32_t>(h), plant_->failure());
+hal::IoStatus SimBackend::reportHealth(const simlink::PlantOutput& o) noexcept {
+  if (o.health == 0) return hal::IoStatus::kOk;
+  raiseFault(hal::FaultCause::kPlant, -1, o.health, o.failure);
   return hal::IoStatus::kFault;
 }
 
@@ -92,12 +102,11 @@ hal::IoStatus SimBackend::doRead(hal::SensorFrame& out) noexcept {
     }
     produce(lock_out_);
     out = lock_out_.frame;
-    return reportHealth(lock_out_.health);
+    return reportHealth(lock_out_);
   }
-  sensor_tb_.update();
-  const PlantOutput& o = sensor_tb_.readSlot();
+  const simlink::PlantOutput& o = exchange_->latestOutput();
   out = o.frame;
-  return reportHealth(o.health);
+  return reportHealth(o);
 }
 
 hal::IoStatus SimBackend::doWrite(const hal::JointCommand& cmd) noexcept {
@@ -112,11 +121,7 @@ hal::IoStatus SimBackend::doWrite(const hal::JointCommand& cmd) noexcept {
     plant_->command(cmd, plantTime(now));
     return hal::IoStatus::kOk;
   }
-  StampedCommand& slot = command_tb_.writeSlot();
-  slot.stamp_ns = now;
-  slot.seq = ++command_seq_;
-  slot.cmd = cmd;
-  command_tb_.publish();
+  exchange_->publishCommand(cmd, now);
   return hal::IoStatus::kOk;
 }
 
@@ -134,26 +139,19 @@ void SimBackend::stopPhysics() {
 void SimBackend::physicsLoop() noexcept {
   const std::int64_t dt_ns = static_cast<std::int64_t>(std::llround(plant_->timestep() * 1e9));
   std::int64_t next = clockTime(plant_->time()) + dt_ns;
-  PlantOutput out;
+  simlink::PlantOutput out;
   while (!stop_physics_.load(std::memory_order_acquire)) {
     const timespec ts = toTimespec(next);
     while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
     }
-    if (command_tb_.update()) {
-      const StampedCommand& c = command_tb_.readSlot();
-      if (c.seq != applied_seq_) {
-        applied_seq_ = c.seq;
-        plant_->command(c.cmd, plantTime(c.stamp_ns));
-      }
-    }
+    if (const simlink::StampedCommand* c = exchange_->takeCommand()) plant_->command(c->cmd, plantTime(c->stamp_ns));
     if (plant_->health() == PlantHealth::kOk) {
       plant_->step();
       wall_steps_.fetch_add(1, std::memory_order_relaxed);
     }
     sampleGroundTruth();
     produce(out);
-    sensor_tb_.writeSlot() = out;
-    sensor_tb_.publish();
+    exchange_->publishOutput(out);
     next += dt_ns;
     // Overrun policy: a step that ends more than one period after its
     // deadline is counted, and the following steps run without sleeping

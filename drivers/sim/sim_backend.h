@@ -7,8 +7,11 @@
 //             so a run is the same on an idle and on a loaded machine;
 //   wall      a physics thread paced to real time with clock_nanosleep on
 //             CLOCK_MONOTONIC steps the plant at rate_hz; read() and write()
-//             exchange sensor frames and commands with it through triple
-//             buffers (wait-free, allocation-free on both sides).
+//             exchange sensor frames and commands with it through a
+//             simlink::PlantExchange (wait-free, allocation-free on both
+//             sides). Given an external exchange (a shared-memory region),
+//             the same physics thread serves a runtime in another process:
+//             hrp2-sim (drivers/sim/app) and `--hal=shm`.
 // In both modes read() and write() never lock, allocate or print. The base
 // slot carries the waist's orientation and gyro (has_orientation) and the
 // simulator's ground-truth base pose (has_pose = true: a real robot has no
@@ -27,6 +30,7 @@
 #include "drivers/sim/ground_truth.h"
 #include "drivers/sim/plant.h"
 #include "drivers/sim/sim_config.h"
+#include "drivers/simlink/plant_exchange.h"
 #include "hal/registry.h"
 #include "rt/triple_buffer.h"
 
@@ -35,6 +39,9 @@ namespace hrp2::sim {
 class SimBackend final : public hal::Backend {
  public:
   SimBackend(const SimConfig& cfg, const hal::BackendContext& ctx, bool lockstep);
+  // Wall mode serving `exchange` (which must outlive the backend) instead
+  // of this process's read() and write().
+  SimBackend(const SimConfig& cfg, const hal::BackendContext& ctx, simlink::PlantExchange& exchange);
   ~SimBackend() override;
 
   std::string_view name() const noexcept override { return "sim"; }
@@ -52,6 +59,9 @@ class SimBackend final : public hal::Backend {
   // Wall mode: physics steps taken and the ones late by more than a period.
   std::uint64_t physicsSteps() const noexcept { return wall_steps_.load(std::memory_order_relaxed); }
   std::uint64_t physicsOverruns() const noexcept { return wall_overruns_.load(std::memory_order_relaxed); }
+  // Non-RT: the robot back in half-sitting at plant time 0 (what recover()
+  // does; hrp2-sim calls it when its client asks).
+  Status resetPlant();
 
  protected:
   Status onConfigure() override;
@@ -62,24 +72,15 @@ class SimBackend final : public hal::Backend {
   hal::IoStatus doWrite(const hal::JointCommand& cmd) noexcept override;
 
  private:
-  struct StampedCommand {
-    std::int64_t stamp_ns = 0;
-    std::uint64_t seq = 0;
-    hal::JointCommand cmd;
-  };
-  struct PlantOutput {
-    hal::SensorFrame frame;
-    PlantHealth health = PlantHealth::kOk;
-  };
-
   double plantTime(std::int64_t t_ns) const noexcept { return static_cast<double>(t_ns - t0_ns_) * 1e-9; }
   std::int64_t clockTime(double t) const noexcept { return t0_ns_ + static_cast<std::int64_t>(std::llround(t * 1e9)); }
-  void produce(PlantOutput& out) noexcept;  // encoders + base slot of the current state
+  void produce(simlink::PlantOutput& out) noexcept;  // encoders + base slot of the current state
   void sampleGroundTruth() noexcept;        // to the log, once per control period
   void physicsLoop() noexcept;
   void startPhysics();
   void stopPhysics();
-  hal::IoStatus reportHealth(PlantHealth h) noexcept;
+  hal::IoStatus reportHealth(const simlink::PlantOutput& o) noexcept;
+  void publishFirstFrame();
 
   SimConfig cfg_;
   hal::BackendContext ctx_;
@@ -92,12 +93,10 @@ class SimBackend final : public hal::Backend {
   bool failure_sampled_ = false;
 
   // Lockstep: the RT thread steps the plant; these are its scratch.
-  PlantOutput lock_out_;
-  // Wall: physics thread <-> RT thread.
-  rt::TripleBuffer<PlantOutput> sensor_tb_;
-  rt::TripleBuffer<StampedCommand> command_tb_;
-  std::uint64_t command_seq_ = 0;       // RT side
-  std::uint64_t applied_seq_ = 0;       // physics side
+  simlink::PlantOutput lock_out_;
+  // Wall: physics thread <-> RT thread (ours, or one in shared memory).
+  std::unique_ptr<simlink::PlantExchange> own_exchange_;
+  simlink::PlantExchange* exchange_;
   std::thread physics_;
   std::atomic<bool> stop_physics_{false};
   std::atomic<std::uint64_t> wall_steps_{0}, wall_overruns_{0};

@@ -1,6 +1,7 @@
 // rt/app/link_factory.cpp — the backends and links compiled into hrp2-rt.
 #include "rt/app/link_factory.h"
 
+#include "drivers/simlink/shm_backend.h"
 #include "hal/model_backend.h"
 #include "rt/policy_sources.h"
 #if HRP2_HAVE_SIM
@@ -18,6 +19,7 @@ bool isDdsSpec(std::string_view spec) { return spec == "dds" || spec.rfind("dds:
 
 void registerBuiltinBackends(hal::Registry& registry) {
   hal::registerModelBackend(registry);
+  simlink::registerShmBackend(registry);
 #if HRP2_HAVE_SIM
   sim::registerSimBackend(registry);
 #endif

@@ -1,7 +1,8 @@
 // rt/app/link_factory.h — what hrp2-rt links to, chosen at build time.
 //
 // Owns the table of HAL backends and of policy sources / state sinks this
-// build of hrp2-rt has: the built-in `model` backend always; the MuJoCo
+// build of hrp2-rt has: the built-in `model` backend and `shm` (hrp2-sim in
+// another process) always; the MuJoCo
 // `sim` backend when the offboard half is built; the SocketCAN `can`
 // backend when HRP2_WITH_CAN; the DDS link when HRP2_WITH_DDS. With DDS,
 // `--policy=dds[:...]` and `--state=dds` share one participant.

@@ -16,6 +16,13 @@ if(TARGET hrp2-rt)
   endforeach()
 endif()
 
+# hrp2-sim in its own process driven by hrp2-rt --hal=shm, and killed under it.
+if(TARGET hrp2-rt AND TARGET hrp2-sim)
+  add_test(NAME sim_process_shm
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hrp2_sim_process_test.sh $<TARGET_FILE:hrp2-sim> $<TARGET_FILE:hrp2-rt>)
+  set_tests_properties(sim_process_shm PROPERTIES LABELS sim TIMEOUT 180)
+endif()
+
 # The speed figure (make bench): RESULT sim-speed ...
 if(HRP2_BENCH)
   find_program(MUJOCO_TESTSPEED mujoco-testspeed)
