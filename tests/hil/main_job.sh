@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
-# make run: the main job. The simulated HRP-2 (hrp2-rt with the MuJoCo plant
-# as its HAL, wall clock, 200 Hz) and the whole-body MPC (hrp2-mpc) as
-# separate processes over DDS on loopback; the right hand reaches for a
-# target that holds, circles and holds again, while the robot balances.
+# make run: the main job. Three processes on the wall clock: the simulated
+# HRP-2 (hrp2-sim, the MuJoCo plant at 1 kHz, standing in for the robot's
+# hardware), the robot runtime (hrp2-rt at 200 Hz, driving it through shared
+# memory with --hal=shm, as it drives the drives with --hal=can), and the
+# whole-body MPC (hrp2-mpc), linked to hrp2-rt over DDS on loopback as the
+# two machines are. The right hand reaches for a target that holds, circles
+# and holds again, while the robot balances.
 # Move the target by hand while it runs (the paper's 3D mouse), from
 # another terminal:  hrp2-target --link=dds:domain=N interactive
 # At the end: a summary (hand error, balance margin, lag, overruns), the
@@ -31,20 +34,23 @@ while IFS=, read -r t n x y z; do targets+=("--target" "$t:$n=$x,$y,$z"); done <
 
 cores=$(nproc)
 echo "make run: whole-body reaching with balance, ${seconds} s on the wall clock, ${cores} cores."
-echo "  hrp2-rt (simulated robot, 200 Hz) <-> DDS domain $domain <-> hrp2-mpc (iLQR, 25 knots of 20 ms)"
+echo "  hrp2-sim (MuJoCo, 1 kHz) <-> shm <-> hrp2-rt (200 Hz) <-> DDS domain $domain <-> hrp2-mpc (iLQR, 25 knots of 20 ms)"
 echo "  move the target by hand: $build/drivers/dds/hrp2-target --link=$link interactive"
 echo "  logs and pictures: $out"
-"$build/rt/app/hrp2-rt" --hal="sim:mode=wall,log=$out/gt.csv" --policy="$link" --state=dds --duration="$seconds" \
+"$build/drivers/sim/hrp2-sim" --shm "/hrp2-sim-$domain" --sim "log=$out/gt.csv" > "$out/sim.txt" 2> "$out/sim.err" &
+sim_pid=$!
+"$build/rt/app/hrp2-rt" --hal="shm:name=/hrp2-sim-$domain,wait_s=30" --policy="$link" --state=dds --duration="$seconds" \
   --log="$out/rt.csv" --status-every 5 > "$out/rt.txt" 2> "$out/rt.err" &
 rt_pid=$!
-trap 'kill $rt_pid 2>/dev/null; kill $mpc_pid 2>/dev/null' INT TERM
+trap 'kill $rt_pid $mpc_pid $sim_pid 2>/dev/null' INT TERM
 "$build/offboard/mpc/hrp2-mpc" --link="$link" --task whole_body_reaching --estimate-lag --lag 0.06 \
   --csv "$out/mpc.csv" --status live --state-timeout 5 "${targets[@]}" 2> "$out/mpc.err" &
 mpc_pid=$!
 wait $rt_pid; rt_rc=$?
-kill -TERM $mpc_pid 2>/dev/null; wait $mpc_pid 2>/dev/null
+kill -TERM $mpc_pid $sim_pid 2>/dev/null; wait $mpc_pid 2>/dev/null; wait $sim_pid 2>/dev/null
 echo
-if [ $rt_rc -ne 0 ]; then echo "make run: hrp2-rt exited $rt_rc:"; cat "$out/rt.err"; exit 1; fi
+if [ $rt_rc -ne 0 ]; then echo "make run: hrp2-rt exited $rt_rc:"; cat "$out/rt.err" "$out/sim.err"; exit 1; fi
+sed 's/^hrp2-sim summary: /simulated robot: /' "$out/sim.txt"
 grep -E "^hrp2-mpc:" "$out/mpc.err" | tail -1
 sed -n '/hrp2-rt summary/,/RTSUMMARY/p' "$out/rt.txt" | grep -v RTSUMMARY
 "$build/tests/hil/eval/hrp2-hil-eval" --gt "$out/gt.csv" --mpc "$out/mpc.csv" --rt "$out/rt.csv" --rt-summary "$out/rt.txt" \

@@ -101,7 +101,7 @@ for mm in "none:" "mass +10%:mass_scale=1.1" "servo gains -20%:gain_error=-0.2" 
     dir="$out/mismatch_${s}_$(tr -c 'a-z0-9' _ <<< "$label")"
     if [ -n "$sim" ]; then r=$(run "$s" "$dir" --sim "$sim"); else r=$(run "$s" "$dir"); fi
     pass=$(field pass "$r")
-    [ "$pass" = 1 ] && cell="pass ($(field hand_error_cm "$r") cm)" || cell="FAIL ($(grep -h 'FAIL:' "$dir.txt" | head -1 | sed 's/^ *FAIL: //'))"
+    [ "$pass" = 1 ] && cell="pass ($(field hand_error_cm "$r") cm)" || cell="FAIL ($(grep -h 'FAIL:' "$dir.txt" | head -1 | sed 's/^ *FAIL: //; s/ (.*//'))"
     row="$row $cell |"
     echo "mismatch '$label' $s: $r"
   done
