@@ -58,8 +58,7 @@ Expected<SharedRegion> SharedRegion::create(std::string_view name_view) {
   auto* layout = new (p) RegionLayout();
   layout->version = kRegionVersion;
   layout->bytes = static_cast<std::uint32_t>(sizeof(RegionLayout));
-  std::atomic_thread_fence(std::memory_order_release);
-  layout->magic = kRegionMagic;  // last: a client seeing it sees the rest
+  layout->magic.store(kRegionMagic, std::memory_order_release);  // last: a client seeing it sees the rest
   layout->server_pid.store(static_cast<std::int32_t>(::getpid()), std::memory_order_release);
   return SharedRegion(name, layout, true);
 }
@@ -73,7 +72,7 @@ Expected<SharedRegion> SharedRegion::attach(std::string_view name_view, double w
     const int fd = ::shm_open(name.c_str(), O_RDWR, 0);
     if (fd >= 0) {
       struct stat sb {};
-      const bool sized = ::fstat(fd, &sb) == 0 && static_cast<std::size_t>(sb.st_size) >= sizeof(RegionLayout::magic) +
+      const bool sized = ::fstat(fd, &sb) == 0 && static_cast<std::size_t>(sb.st_size) >= sizeof(std::uint64_t) +
                                                                                              2 * sizeof(std::uint32_t);
       if (sized) {
         const std::size_t bytes = static_cast<std::size_t>(sb.st_size);
@@ -81,9 +80,9 @@ Expected<SharedRegion> SharedRegion::attach(std::string_view name_view, double w
         ::close(fd);
         if (p == MAP_FAILED) return makeError(sysError("mmap(" + name + ")"));
         auto* layout = static_cast<RegionLayout*>(p);
-        const bool initialising = layout->magic == 0;
-        std::atomic_thread_fence(std::memory_order_acquire);
-        if (!initialising && (layout->magic != kRegionMagic || layout->version != kRegionVersion ||
+        const std::uint64_t magic = layout->magic.load(std::memory_order_acquire);
+        const bool initialising = magic == 0;
+        if (!initialising && (magic != kRegionMagic || layout->version != kRegionVersion ||
                               layout->bytes != sizeof(RegionLayout) || bytes != sizeof(RegionLayout))) {
           const std::string e = name + ": not an hrp2-sim region of this build (layout version " +
                                 std::to_string(layout->version) + ", " + std::to_string(bytes) + " bytes; expected " +

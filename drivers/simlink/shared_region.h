@@ -26,7 +26,7 @@ inline constexpr std::uint32_t kRegionVersion = 1;
 inline constexpr const char* kDefaultRegionName = "/hrp2-sim";
 
 struct RegionLayout {
-  std::uint64_t magic = 0;
+  std::atomic<std::uint64_t> magic{0};           // stored last by the server (release)
   std::uint32_t version = 0;
   std::uint32_t bytes = 0;
   std::atomic<std::uint32_t> ready{0};          // 1 once the server's first frame is out
