@@ -20,8 +20,9 @@ hrp2_target_defaults(hrp2_can)
 
 add_library(hrp2_can_vdrives
   vdrives/virtual_drive.cpp
-  vdrives/virtual_bus.cpp)
-target_link_libraries(hrp2_can_vdrives PUBLIC hrp2_can)
+  vdrives/virtual_bus.cpp
+  vdrives/external_plant.cpp)
+target_link_libraries(hrp2_can_vdrives PUBLIC hrp2_can hrp2_simlink)
 hrp2_target_defaults(hrp2_can_vdrives)
 
 add_library(hrp2_can_backend can_backend.cpp)

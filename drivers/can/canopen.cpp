@@ -26,6 +26,7 @@ std::string_view emcyClass(std::uint16_t code) noexcept {
   if (code == 0x8130) return "life guard or heartbeat error";
   if (code == 0x8140) return "recovered from bus-off";
   if ((code & 0xFF00) == 0x8100) return "communication";
+  if ((code & 0xFF00) == 0x7300) return "sensor";
   switch (code >> 12) {
     case 0x1: return "generic";
     case 0x2: return "current";

@@ -5,7 +5,7 @@ if(NOT TARGET hrp2_can)
 endif()
 
 hrp2_add_gtest(can_unit_test
-  SOURCES can_protocol_test.cpp can_transport_test.cpp vdrive_test.cpp
+  SOURCES can_protocol_test.cpp can_transport_test.cpp vdrive_test.cpp external_plant_test.cpp
   LIBS hrp2_can hrp2_can_vdrives
   LABEL can)
 target_compile_definitions(can_unit_test PRIVATE HRP2_UNDER_QEMU_USER=$<BOOL:${CMAKE_CROSSCOMPILING}>)

@@ -55,6 +55,8 @@ TEST(CanOpenFrames, NmtSyncHeartbeatEmcyLayout) {
   EXPECT_EQ(co::emcyClass(0x2310), "current");
   EXPECT_EQ(co::emcyClass(0x4210), "temperature");
   EXPECT_EQ(co::emcyClass(0x8611), "following error");
+  EXPECT_EQ(co::emcyClass(0x7300), "sensor");  // what hrp2-vdrives sends when its plant is gone
+  EXPECT_EQ(co::emcyClass(0x7100), "additional modules");
   EXPECT_EQ(co::emcyClass(0x0000), "error reset");
 }
 

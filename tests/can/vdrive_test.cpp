@@ -140,6 +140,29 @@ TEST_F(DriveBench, CspFollowsTheTargetThroughTheStateMachine) {
   EXPECT_NEAR(last, goal, 2);
 }
 
+// Behind an external plant the drive reports the plant's encoder, does not
+// move the joint itself, and passes the CSP target on only while enabled.
+TEST_F(DriveBench, AnExternalJointReportsThePlantAndPassesTheTargetOn) {
+  d_.setExternalJoint(true);
+  csp();
+  const std::int32_t p0 = d_.positionCounts();
+  EXPECT_EQ(d_.commandedCounts(), p0);  // before enable: hold the power-on position
+  const std::int32_t goal = p0 + hal::radToCounts(kJoint, 0.05);
+  rpdo(cia402::kCwShutdown, goal);
+  rpdo(cia402::kCwSwitchOn, goal);
+  EXPECT_EQ(d_.commandedCounts(), p0);  // not enabled: the target does not pass
+  d_.setMeasured(p0 + 7, 123);
+  Outbox* o = &rpdo(cia402::kCwEnableOperation, goal);
+  EXPECT_EQ(d_.commandedCounts(), goal);
+  EXPECT_EQ(co::getI32((*o)[0].data + 2), p0 + 7);  // TPDO1: the plant's encoder, unmoved by the drive
+  EXPECT_EQ(d_.velocityCounts(), 123);
+  for (int i = 0; i < 10; ++i) o = &rpdo(cia402::kCwEnableOperation, goal);
+  EXPECT_EQ(co::getI32((*o)[0].data + 2), p0 + 7);
+  // Disabled again: the last target stays commanded (the brake holds).
+  rpdo(cia402::kCwSwitchOn, goal + 50);
+  EXPECT_EQ(d_.commandedCounts(), goal);
+}
+
 TEST_F(DriveBench, AJumpingTargetIsAFollowingErrorWithEmcy) {
   csp();
   const std::int32_t p0 = d_.positionCounts();

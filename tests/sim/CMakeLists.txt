@@ -17,9 +17,14 @@ if(TARGET hrp2-rt)
 endif()
 
 # hrp2-sim in its own process driven by hrp2-rt --hal=shm, and killed under it.
+# With CAN: the drives of hrp2-vdrives on that plant, under hrp2-rt --hal=can.
 if(TARGET hrp2-rt AND TARGET hrp2-sim)
+  set(_vdrives "")
+  if(TARGET hrp2-vdrives)
+    set(_vdrives $<TARGET_FILE:hrp2-vdrives>)
+  endif()
   add_test(NAME sim_process_shm
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hrp2_sim_process_test.sh $<TARGET_FILE:hrp2-sim> $<TARGET_FILE:hrp2-rt>)
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hrp2_sim_process_test.sh $<TARGET_FILE:hrp2-sim> $<TARGET_FILE:hrp2-rt> ${_vdrives})
   set_tests_properties(sim_process_shm PROPERTIES LABELS sim TIMEOUT 180)
 endif()
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# tests/sim/hrp2_sim_process_test.sh HRP2_SIM HRP2_RT
+# tests/sim/hrp2_sim_process_test.sh HRP2_SIM HRP2_RT [HRP2_VDRIVES]
 #
 # The simulated robot in its own process: hrp2-sim serves the plant through
 # shared memory and hrp2-rt drives it with --hal=shm, as make run does.
@@ -8,11 +8,15 @@
 #   2. hrp2-sim is killed (SIGKILL) under a running hrp2-rt: the runtime
 #      names the dead simulator (a no-response HAL fault), goes to its
 #      fault mode and exits 4 (ended in a HAL fault), never crashes.
+#   3. (with HRP2_VDRIVES) the hardware's code path on MuJoCo physics:
+#      hrp2-sim <-shm-> hrp2-vdrives --plant=shm <-CAN (AF_UNIX)-> hrp2-rt
+#      --hal=can holds the robot up for 4 s; then hrp2-sim is killed and
+#      every drive reports a sensor EMCY, which hrp2-rt names (exit 4).
 set -u
-sim_bin=$1 rt_bin=$2
+sim_bin=$1 rt_bin=$2 vd_bin=${3:-}
 dir=$(mktemp -d)
 name=/hrp2-sim-test-$$
-trap 'kill -9 $sim_pid 2>/dev/null; rm -f /dev/shm${name}; rm -rf "$dir"' EXIT
+trap 'kill -9 $sim_pid ${vd_pid:-} ${rt_pid:-} 2>/dev/null; rm -f /dev/shm${name}; rm -rf "$dir"' EXIT
 fail() { echo "FAIL: $*"; for f in "$dir"/*.txt; do echo "--- $f"; cat "$f"; done; exit 1; }
 
 # 1. A run with the robot standing.
@@ -52,4 +56,40 @@ grep -q 'no-response' "$dir/rt2.txt" || fail "the fault does not say no-response
 grep -q 'hrp2-sim published no frame for 200 ms' "$dir/rt2.txt" || fail "the fault does not name the dead simulator"
 grep -q 'RTSUMMARY.*mode=fault' "$dir/rt2.txt" || fail "the runtime is not in its fault mode"
 echo "step 2: hrp2-sim killed: $(grep -m1 -o 'no-response[^,]*' "$dir/rt2.txt" | head -1)"
+
+if [ -n "$vd_bin" ]; then
+  buses=(); for b in 0 1 2 3 4; do buses+=("unix:$dir/can$b.sock"); done
+  can_hal="can:$(IFS=,; echo "${buses[*]}"),deadline=40"
+  run_can() {  # SECONDS TAG: hrp2-sim + hrp2-vdrives + hrp2-rt over CAN, in the background
+    "$sim_bin" --shm "$name" --sim "log=$dir/gt_$2.csv" > "$dir/sim_$2.txt" 2> "$dir/sim_$2_err.txt" &
+    sim_pid=$!
+    "$vd_bin" --plant "shm:name=$name,wait_s=30" "${buses[@]}" > "$dir/vd_$2.txt" 2> "$dir/vd_$2_err.txt" &
+    vd_pid=$!
+    for _ in $(seq 300); do [ -S "$dir/can4.sock" ] && break; sleep 0.1; done
+    "$rt_bin" --hal="$can_hal" --duration "$1" --quiet > "$dir/rt_$2.txt" 2>&1 &
+    rt_pid=$!
+  }
+  run_can 4 can
+  wait $rt_pid; rc=$?
+  kill -TERM $sim_pid; wait $sim_pid; wait $vd_pid
+  [ $rc -eq 0 ] || fail "hrp2-rt over CAN exited $rc"
+  grep -q 'RTSUMMARY.*allocs=0' "$dir/rt_can.txt" || fail "RT allocations over CAN"
+  grep -q 'hrp2-sim summary:.* fell 0' "$dir/sim_can.txt" || fail "the robot did not stay up over CAN"
+  frames=$(sed -n 's/.*: \([0-9]*\) frames sensed.*/\1/p' "$dir/vd_can.txt")
+  [ "${frames:-0}" -gt 1000 ] || fail "hrp2-vdrives sensed ${frames:-0} plant frames (expected > 1000 in 4 s)"
+  echo "step 3: hrp2-rt --hal=can drove the MuJoCo plant through hrp2-vdrives for 4 s ($frames plant frames), robot up"
+
+  run_can 30 can_kill
+  for _ in $(seq 300); do grep -q attached "$dir/sim_can_kill_err.txt" && break; sleep 0.1; done
+  sleep 2
+  kill -9 $sim_pid; wait $sim_pid 2>/dev/null
+  sleep 2
+  kill -TERM $rt_pid; wait $rt_pid; rc=$?
+  kill -TERM $vd_pid 2>/dev/null; wait $vd_pid
+  rm -f "/dev/shm$name"
+  [ $rc -eq 4 ] || fail "hrp2-rt over CAN exited $rc after the simulator died (expected 4)"
+  grep -q 'EMCY 0x7300 sensor' "$dir/rt_can_kill.txt" || fail "hrp2-rt does not name the drives' sensor EMCY"
+  grep -q 'the plant faulted' "$dir/vd_can_kill_err.txt" || fail "hrp2-vdrives did not notice the plant die"
+  echo "step 4: hrp2-sim killed under CAN: $(grep -m1 -o 'cause emergency.*' "$dir/rt_can_kill.txt")"
+fi
 echo "PASS"

@@ -3,6 +3,7 @@
 //
 //   hrp2-vdrives vcan0 vcan1 vcan2 vcan3 vcan4      (SocketCAN, one per bus id)
 //   hrp2-vdrives unix:/tmp/can0 ... unix:/tmp/can4  (listen; hrp2-rt --hal=can:unix:...)
+//   hrp2-vdrives --plant shm:name=/hrp2-sim unix:...  (the joints are hrp2-sim's MuJoCo plant)
 // Options: --tau S, --start half-sitting|zero, --duration S (0: until SIGINT/SIGTERM),
 //   --fault JOINT:KIND[:CODE]@SYNC  (repeatable; KIND no-answer, heartbeat-loss,
 //   emcy, statusword-fault, malformed-tpdo, reboot, bus-off; JOINT may be
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "drivers/can/cia402_master.h"
+#include "drivers/can/vdrives/external_plant.h"
 #include "drivers/can/vdrives/virtual_bus.h"
 #include "rt/clock.h"
 
@@ -75,12 +77,16 @@ int main(int argc, char** argv) {
   CLI::App app{"hrp2-vdrives: the HRP-2's 30 CiA 402 joint drives, simulated on CAN buses"};
   std::vector<std::string> ifaces;
   double tau = 0.01, duration = 0;
-  std::string start = "half-sitting";
+  std::string start = "half-sitting", plant_spec = "model";
   std::vector<std::string> faults;
   int accept_timeout_ms = 30000;
   app.add_option("buses", ifaces, "one per bus id: SocketCAN interface or unix:PATH")->required();
   app.add_option("--tau", tau, "first-order position lag of each joint [s]");
   app.add_option("--start", start, "half-sitting | zero");
+  app.add_option("--plant", plant_spec,
+                 "the joints: model (each drive's first-order lag, --tau) | shm[:name=/hrp2-sim,wait_s=,stale_ms=] "
+                 "(hrp2-sim's MuJoCo plant)")
+      ->capture_default_str();
   app.add_option("--duration", duration, "exit after this many seconds (0: until a signal)");
   // One value per --fault, so the bus names after it stay positional.
   app.add_option("--fault", faults, "JOINT:KIND[:CODE]@SYNC, repeatable")->allow_extra_args(false);
@@ -160,16 +166,34 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
   hrp2::rt::WallClock clock;
+  std::unique_ptr<vdrive::ExternalPlant> plant;
+  if (plant_spec != "model") {
+    auto p = vdrive::ExternalPlant::fromSpec(plant_spec, clock);
+    if (!p) {
+      std::fprintf(stderr, "hrp2-vdrives: %s\n", p.error().message.c_str());
+      return 1;
+    }
+    plant = std::move(p.value());
+  }
   const std::int64_t t0 = clock.nowNs();
   for (auto& b : buses) b->powerOn(t0);
   std::vector<vdrive::VirtualBus*> raw;
   for (auto& b : buses) raw.push_back(b.get());
   vdrive::VirtualDriveRunner runner(raw, clock);
+  if (plant) {
+    plant->attach(raw);
+    runner.setPlant(plant.get());
+  }
   if (hrp2::Status st = runner.start(); !st) {
     std::fprintf(stderr, "hrp2-vdrives: %s\n", st.error().message.c_str());
     return 1;
   }
-  std::fprintf(stderr, "hrp2-vdrives: %d drives on %d buses, tau %.3f s\n", hrp2::hal::kNumJoints, L.num_buses, tau);
+  if (plant) {
+    std::fprintf(stderr, "hrp2-vdrives: %d drives on %d buses, joints from %s\n", hrp2::hal::kNumJoints, L.num_buses,
+                 plant_spec.c_str());
+  } else {
+    std::fprintf(stderr, "hrp2-vdrives: %d drives on %d buses, tau %.3f s\n", hrp2::hal::kNumJoints, L.num_buses, tau);
+  }
   while (g_stop == 0) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
     if (duration > 0 && clock.nowNs() - t0 > static_cast<std::int64_t>(duration * 1e9)) break;
@@ -183,6 +207,10 @@ int main(int argc, char** argv) {
                 b->transport().name().c_str(), static_cast<unsigned long long>(b->syncs()),
                 static_cast<unsigned long long>(b->framesIn()), static_cast<unsigned long long>(b->framesOut()),
                 static_cast<unsigned long long>(b->sendDrops()));
+  }
+  if (plant) {
+    std::printf("hrp2-vdrives: plant %s: %llu frames sensed%s\n", plant_spec.c_str(),
+                static_cast<unsigned long long>(plant->frames()), plant->faulted() ? ", then it faulted" : "");
   }
   return 0;
 }

@@ -1,6 +1,8 @@
 // drivers/can/vdrives/virtual_bus.cpp — frame delivery, injection, the runner.
 #include "drivers/can/vdrives/virtual_bus.h"
 
+#include "drivers/can/vdrives/external_plant.h"
+
 #include <linux/can/error.h>
 #include <poll.h>
 #include <sys/eventfd.h>
@@ -198,10 +200,12 @@ void VirtualDriveRunner::run() {
     (void)::poll(fds.data(), fds.size(), 1);
     if (stop_.load()) break;
     const std::int64_t now = clock_.nowNs();
+    if (plant_ != nullptr) plant_->sense();
     for (std::size_t i = 0; i < buses_.size(); ++i) {
       buses_[i]->step(now);
       if (buses_[i]->closed()) fds[i].fd = -1;  // EOF stays readable: stop polling it
     }
+    if (plant_ != nullptr) plant_->command();
   }
 }
 

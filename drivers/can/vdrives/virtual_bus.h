@@ -87,9 +87,14 @@ class VirtualBus {
   std::atomic<bool> closed_{false};
 };
 
+class ExternalPlant;
+
 class VirtualDriveRunner {
  public:
   VirtualDriveRunner(std::vector<VirtualBus*> buses, rt::Clock& clock);
+  // The joints are a plant's (external_plant.h): sensed before and
+  // commanded after every step of the buses. Set before start().
+  void setPlant(ExternalPlant* plant) noexcept { plant_ = plant; }
   ~VirtualDriveRunner();
   VirtualDriveRunner(const VirtualDriveRunner&) = delete;
   VirtualDriveRunner& operator=(const VirtualDriveRunner&) = delete;
@@ -101,6 +106,7 @@ class VirtualDriveRunner {
   void run();
   std::vector<VirtualBus*> buses_;
   rt::Clock& clock_;
+  ExternalPlant* plant_ = nullptr;
   std::thread thread_;
   int wake_fd_ = -1;
   std::atomic<bool> stop_{false};

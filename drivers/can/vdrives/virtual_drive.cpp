@@ -43,6 +43,7 @@ VirtualDrive::VirtualDrive(const VirtualDriveConfig& cfg) : cfg_(cfg) {
   counts_per_rad_ = j.counts_per_rad;
   vmax_counts_s_ = j.max_velocity_rad_s * j.counts_per_rad;
   position_ = cfg.start_rad * counts_per_rad_;
+  commanded_ = positionCounts();
   resetApplication();
   resetCommunication();
 }
@@ -232,11 +233,16 @@ std::int32_t VirtualDrive::positionCounts() const noexcept {
 void VirtualDrive::stepJoint() noexcept {
   double T = static_cast<double>(cia402::decodeInterpolationPeriodNs(ip_value_, ip_exponent_)) * 1e-9;
   if (T <= 0) T = 1e-3;
-  if (state_ != DriveState::kOperationEnabled || mode_ != od::kModeCsp) {
+  const bool csp = state_ == DriveState::kOperationEnabled && mode_ == od::kModeCsp;
+  const double tgt = std::clamp(static_cast<double>(target_), static_cast<double>(limit_min_), static_cast<double>(limit_max_));
+  if (external_) {  // the plant moves the joint; the drive passes the target on (or holds the last)
+    if (csp) commanded_ = static_cast<std::int32_t>(tgt);
+    return;
+  }
+  if (!csp) {
     velocity_ = 0;  // brakes / other modes not simulated: the joint stays
     return;
   }
-  const double tgt = std::clamp(static_cast<double>(target_), static_cast<double>(limit_min_), static_cast<double>(limit_max_));
   const double a = 1.0 - std::exp(-T / cfg_.tau_s);
   const double vmax = vmax_counts_s_ * T;
   const double step = std::clamp(a * (tgt - position_), -vmax, vmax);

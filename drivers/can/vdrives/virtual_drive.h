@@ -9,7 +9,9 @@
 // it), the CiA 402 power state machine driven by the controlword, EMCY on
 // faults and on fault reset, and a first-order joint behind it (position
 // follows the target with time constant tau, limited to the joint's velocity
-// from the HAL description) in cyclic synchronous position mode. Faults can
+// from the HAL description) in cyclic synchronous position mode, or an
+// external joint (a plant that another object steps: setMeasured() feeds
+// the encoder, commandedCounts() is what the plant's servo should hold). Faults can
 // be injected (see InjectedFault). No threads, no I/O: replies go to an
 // Outbox that the bus sends. Not RT code, but allocation-free per frame.
 #pragma once
@@ -76,6 +78,19 @@ class VirtualDrive {
   void inject(InjectedFault f, std::uint16_t code, Outbox& out) noexcept;
   void clearInjected() noexcept;  // the persistent ones (silence, heartbeat loss, malformed)
 
+  // The joint is outside the drive (e.g. the MuJoCo plant of hrp2-sim):
+  // the drive stops integrating its own model and reports what
+  // setMeasured() gave it; commandedCounts() is the CSP target while the
+  // drive is enabled in CSP, and the last such target otherwise (the brake
+  // holds), starting from the power-on position.
+  void setExternalJoint(bool on) noexcept { external_ = on; }
+  bool externalJoint() const noexcept { return external_; }
+  void setMeasured(std::int32_t position_counts, std::int32_t velocity_counts) noexcept {
+    position_ = static_cast<double>(position_counts);
+    velocity_ = velocity_counts;
+  }
+  std::int32_t commandedCounts() const noexcept { return commanded_; }
+
   // What a test may look at.
   std::uint8_t node() const noexcept { return cfg_.node; }
   int joint() const noexcept { return cfg_.joint; }
@@ -130,6 +145,8 @@ class VirtualDrive {
   double position_ = 0;  // counts (continuous)
   std::int32_t velocity_ = 0;
   std::int32_t target_ = 0;
+  bool external_ = false;
+  std::int32_t commanded_ = 0;  // external joint: what the plant should hold
   bool following_error_ = false;
   std::uint8_t error_register_ = 0;
   std::int32_t limit_min_ = INT32_MIN, limit_max_ = INT32_MAX;
