@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # make hil: the paper's three experiments, each in lockstep (exact) and on
-# the wall clock (real time on this machine), with their figures. Prints a
+# the wall clock (real time on this machine), with their figures; then the
+# upper-body experiment once more over the hardware's code path (hrp2-sim
+# <-> hrp2-vdrives <-> CAN <-> hrp2-rt --hal=can; the CAN HAL has no IMU,
+# so the balancing experiments need the base state it lacks). Prints a
 # RESULT scenario line per run and exits non-zero if any run failed its
 # criteria. usage: hil.sh BUILD_DIR OUT_DIR [lockstep|wallclock|both]
 set -uo pipefail
@@ -11,19 +14,24 @@ modes="lockstep wallclock"
 mkdir -p "$out"
 fails=0
 results=()
+runs=()
 for s in upper_body whole_body multi_contact; do
-  for m in $modes; do
-    dir="$out/${s}_$m"
-    echo "=== $s ($m) -> $dir"
-    bash "$here/run_scenario.sh" "$s" "$m" "$dir" --build "$build" | tee "$dir.txt"
-    rc=${PIPESTATUS[0]}
-    [ "$rc" -eq 0 ] || fails=$((fails + 1))
-    results+=("$(grep '^RESULT scenario' "$dir.txt" || echo "RESULT scenario name=$s mode=$m failed_to_run=1")")
-    if [ -f "$dir/rt.csv" ] && [ -f "$dir/mpc.csv" ]; then
-      bash "$here/../pictures/figures.sh" "$dir/rt.csv" "$dir/mpc.csv" "$dir/figures" --title "$s ($m)" > /dev/null 2>&1 ||
-        echo "  (figures failed for $s $m)"
-    fi
-  done
+  for m in $modes; do runs+=("$s:$m:sim"); done
+done
+[[ " $modes " == *" wallclock "* ]] && runs+=("upper_body:wallclock:can")
+for r in "${runs[@]}"; do
+  IFS=: read -r s m robot <<< "$r"
+  dir="$out/${s}_$m"; [ "$robot" = sim ] || dir="${dir}_$robot"
+  echo "=== $s ($m, robot $robot) -> $dir"
+  bash "$here/run_scenario.sh" "$s" "$m" "$dir" --build "$build" --robot "$robot" | tee "$dir.txt"
+  rc=${PIPESTATUS[0]}
+  [ "$rc" -eq 0 ] || fails=$((fails + 1))
+  line=$(grep '^RESULT scenario' "$dir.txt")
+  results+=("${line:-RESULT scenario name=$s mode=$m failed_to_run=1} robot=$robot")
+  if [ -f "$dir/rt.csv" ] && [ -f "$dir/mpc.csv" ]; then
+    bash "$here/../pictures/figures.sh" "$dir/rt.csv" "$dir/mpc.csv" "$dir/figures" --title "$s ($m, $robot)" > /dev/null 2>&1 ||
+      echo "  (figures failed for $s $m $robot)"
+  fi
 done
 echo
 echo "HIL summary ($(nproc) cores; figures in $out/*/figures):"

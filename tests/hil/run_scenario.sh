@@ -1,10 +1,15 @@
 #!/usr/bin/env bash
 # Runs one of the paper's experiments as a hardware-in-the-loop substitute:
-# the simulated robot (hrp2-rt --hal=sim) and hrp2-mpc as separate processes
-# over the DDS link on loopback, then judges the logs with hrp2-hil-eval.
+# the simulated robot and hrp2-mpc as separate processes over the DDS link
+# on loopback, then judges the logs with hrp2-hil-eval. The robot (--robot):
+#   sim  the MuJoCo plant inside hrp2-rt (--hal=sim; lockstep or wall clock)
+#   shm  hrp2-sim in its own process, hrp2-rt --hal=shm (wall clock)
+#   can  hrp2-sim <-shm-> hrp2-vdrives (30 CiA 402 drives) <-CAN over AF_UNIX->
+#        hrp2-rt --hal=can, the hardware's code path (wall clock; no IMU on
+#        the bus, so the runtime has no base orientation)
 #
 # usage: run_scenario.sh NAME lockstep|wallclock OUT_DIR --build DIR [--domain N]
-#          [--lag-ms MS] [--tau-ms MS] [--tracking MODE] [--sim K=V,...]
+#          [--robot sim|shm|can] [--lag-ms MS] [--tau-ms MS] [--tracking MODE] [--sim K=V,...]
 #          [--mpc-args "..."] [--eval-args "..."] [--report-only] [--duration S]
 # NAME is a file in tests/hil/scenarios/. In lockstep the policy lag is
 # exactly --lag-ms (default 40 ms: 8 control cycles; the paper measured ~10) and the
@@ -13,11 +18,12 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 name=$1; mode=$2; out=$3; shift 3
-build=""; domain=""; lag_ms=40; tau_ms=""; tracking=""; sim_extra=""; mpc_extra=""; eval_extra=""; report=""; duration=""
+build=""; domain=""; robot=sim; lag_ms=40; tau_ms=""; tracking=""; sim_extra=""; mpc_extra=""; eval_extra=""; report=""; duration=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --build) build=$2; shift 2 ;;
     --domain) domain=$2; shift 2 ;;
+    --robot) robot=$2; shift 2 ;;
     --lag-ms) lag_ms=$2; shift 2 ;;
     --tau-ms) tau_ms=$2; shift 2 ;;
     --tracking) tracking=$2; shift 2 ;;
@@ -32,6 +38,8 @@ done
 [ -n "$build" ] || { echo "run_scenario.sh: --build DIR is required" >&2; exit 2; }
 [ -f "$here/scenarios/$name.sh" ] || { echo "run_scenario.sh: no scenario '$name' (tests/hil/scenarios/)" >&2; exit 2; }
 case "$mode" in lockstep|wallclock) ;; *) echo "run_scenario.sh: mode must be lockstep or wallclock" >&2; exit 2 ;; esac
+case "$robot" in sim) ;; shm|can) [ "$mode" = wallclock ] || { echo "run_scenario.sh: --robot $robot runs on the wall clock only" >&2; exit 2; } ;;
+  *) echo "run_scenario.sh: --robot must be sim, shm or can" >&2; exit 2 ;; esac
 
 # circle NAME T0 T1 CX CY CZ R STEP: points on a circle in the y-z plane.
 circle() {
@@ -49,7 +57,7 @@ MPC_ARGS=""; WALL_MPC_ARGS=""; EVAL_ARGS=""
 [ -n "$duration" ] && DURATION=$duration
 [ -n "$tracking" ] && TRACKING=$tracking
 tau_ms=${tau_ms:-$lag_ms}
-if [ -z "$domain" ]; then domain=$(( 200 + $(cksum <<< "$name$mode" | cut -d' ' -f1) % 30 )); fi
+if [ -z "$domain" ]; then domain=$(( 200 + $(cksum <<< "$name$mode$robot" | cut -d' ' -f1) % 30 )); fi
 
 mkdir -p "$out"
 { echo "t,name,x,y,z"; targets; } > "$out/targets.csv"
@@ -72,14 +80,33 @@ tau_s=$(awk -v t="$tau_ms" 'BEGIN { printf "%.4f", t / 1000 }')
 mpc_pid=$!
 trap 'kill $mpc_pid 2>/dev/null || true' EXIT
 
+# The robot's side: the plant where --robot puts it, and the HAL that reaches it.
+helpers=()
+hal="sim:mode=$sim_mode,scene=$SCENE,log=$out/gt.csv$sim_extra"
+if [ "$robot" != sim ]; then
+  shm="/hrp2-sim-$domain-$$"
+  "$build/drivers/sim/hrp2-sim" --shm "$shm" --sim "scene=$SCENE,log=$out/gt.csv$sim_extra" > "$out/sim.txt" 2> "$out/sim.err" &
+  helpers+=($!)
+  hal="shm:name=$shm,wait_s=30"
+fi
+if [ "$robot" = can ]; then
+  buses=(); for b in 0 1 2 3 4; do buses+=("unix:$out/can$b.sock"); done
+  "$build/drivers/can/hrp2-vdrives" --plant "shm:name=$shm,wait_s=30" "${buses[@]}" > "$out/vdrives.txt" 2> "$out/vdrives.err" &
+  helpers+=($!)
+  for _ in $(seq 300); do [ -S "$out/can4.sock" ] && break; sleep 0.1; done
+  # SYNC deadline of 40 periods (200 ms): these are shared VMs, not a robot's bus.
+  hal="can:$(IFS=,; echo "${buses[*]}"),deadline=40"
+fi
+trap 'kill $mpc_pid ${helpers[*]} 2>/dev/null || true' EXIT
+
 set +e
-"$build/rt/app/hrp2-rt" --clock=$clock --hal="sim:mode=$sim_mode,scene=$SCENE,log=$out/gt.csv$sim_extra" \
+"$build/rt/app/hrp2-rt" --clock=$clock --hal="$hal" \
   --policy="$link" --state=dds --duration="$DURATION" --lockstep-lag-ms="$lag_ms" --mode="$TRACKING" \
   --log="$out/rt.csv" --status-every 2 > "$out/rt.txt" 2> "$out/rt.err"
 rt_rc=$?
 set -e
-kill -TERM $mpc_pid 2>/dev/null || true
-wait $mpc_pid 2>/dev/null || true
+kill -TERM $mpc_pid "${helpers[@]}" 2>/dev/null || true
+wait $mpc_pid "${helpers[@]}" 2>/dev/null || true
 trap - EXIT
 # Exit 4: the run ended in a HAL fault (the plant fell): judged below like any run.
 if [ $rt_rc -ne 0 ] && [ $rt_rc -ne 4 ]; then
