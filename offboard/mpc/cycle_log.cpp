@@ -21,6 +21,10 @@ int formatStatus(const CycleReport& r, const MpcLoop& loop, char* buf, int n) {
     w += std::snprintf(buf + w, static_cast<std::size_t>(n - w), " %.*s %.3g", static_cast<int>(name.size()), name.data(),
                        r.term_cost[i]);
   }
+  if (r.limit_excess_rad > 0 && w < n - 1) {
+    w += std::snprintf(buf + w, static_cast<std::size_t>(n - w), " | q* past a joint range by %.3f rad, moved in",
+                       r.limit_excess_rad);
+  }
   if (!r.error.empty() && w < n - 1) w += std::snprintf(buf + w, static_cast<std::size_t>(n - w), " | ERROR %s", r.error.c_str());
   return w < n ? w : n - 1;
 }
@@ -36,7 +40,7 @@ Expected<std::unique_ptr<CsvCycleLog>> CsvCycleLog::open(const std::string& path
     const std::string_view name = t.termName(i);
     std::fprintf(f, ",cost_%.*s", static_cast<int>(name.size()), name.data());
   }
-  std::fprintf(f, ",error\n");
+  std::fprintf(f, ",limit_excess_rad,error\n");
   return std::unique_ptr<CsvCycleLog>(new CsvCycleLog(f));
 }
 
@@ -54,7 +58,7 @@ void CsvCycleLog::write(const CycleReport& r, const MpcLoop& loop) {
     w += std::snprintf(buf + w, sizeof(buf) - static_cast<std::size_t>(w), ",%.6g", r.term_cost[i]);
   if (w > 0 && w < static_cast<int>(sizeof(buf)) - 2) {
     // The error text without commas or newlines.
-    w += std::snprintf(buf + w, sizeof(buf) - static_cast<std::size_t>(w), ",");
+    w += std::snprintf(buf + w, sizeof(buf) - static_cast<std::size_t>(w), ",%.4f,", r.limit_excess_rad);
     for (char c : r.error) {
       if (w >= static_cast<int>(sizeof(buf)) - 2) break;
       buf[w++] = (c == ',' || c == '\n') ? ';' : c;

@@ -16,6 +16,10 @@ namespace hrp2::mpc {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// How far past its range a planned joint may stay (the runtime refuses 0.05).
+constexpr double kPlanLimitSlackRad = 0.04;
+
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 void accumulate(CycleReport& r, const solver::IterationStats& it) {
@@ -183,6 +187,7 @@ const CycleReport& MpcLoop::cycle(const policy::RobotStateMsg& msg, policy::Targ
   exportPolicy(*solver_, kind_, report_.t_measured_ns, report_.t_apply_ns, ++seq_, policy_);
   if (kind_ == policy::ControlKind::kTorque && cfg_.torque_output == TorqueOutput::kServoTargets)
     convertToServoTargets(k1_.data(), k2_.data(), is_torque_.data(), policy_);
+  report_.limit_excess_rad = bringPlanIntoJointRanges(policy_, kPlanLimitSlackRad);
   policy_.stats.cost = tr.total;
   policy_.stats.solve_ms = report_.solve_ms;
   policy_.stats.derivatives_ms = report_.derivatives_ms;

@@ -84,6 +84,7 @@ struct CycleReport {
   double tau_s = 0;                // τ̄ used
   double lag_sample_s = -1;        // the robot's newest reported lag (-1: none this cycle)
   std::uint64_t targets_applied = 0;
+  double limit_excess_rad = 0;     // how far the plan's q* sank past a joint range (moved back in)
   std::string error;               // non-empty: this cycle sent nothing
 };
 

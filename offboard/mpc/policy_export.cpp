@@ -73,4 +73,32 @@ void convertToServoTargets(const double* k1, const double* k2, const std::uint8_
   p.kind = policy::ControlKind::kPosition;
 }
 
+double bringPlanIntoJointRanges(policy::Policy& p, double slack) {
+  const auto& J = hal::joints();
+  const int nu = p.nu, ndx = policy::kNdx;
+  double moved = 0.0;
+  for (int k = 0; k < p.n_knots; ++k) {
+    double* q = p.qAt(k);
+    double* u = p.uAt(k);
+    const double* K = p.KAt(k);
+    bool shifted = false;
+    for (int j = 0; j < hal::kNumJoints; ++j) {
+      const auto& info = J[static_cast<std::size_t>(j)];
+      double& qj = q[hal::kJointQ0 + j];
+      const double d = std::clamp(qj, info.lower_rad - slack, info.upper_rad + slack) - qj;
+      if (d == 0.0) continue;
+      qj += d;
+      moved = std::max(moved, std::abs(d));
+      for (int c = 0; c < nu; ++c) u[c] += K[static_cast<std::ptrdiff_t>(c) * ndx + hal::kJointV0 + j] * d;
+      shifted = true;
+    }
+    if (!shifted || p.kind != policy::ControlKind::kPosition) continue;
+    for (int c = 0; c < nu; ++c) {
+      const auto& info = J[static_cast<std::size_t>(p.actuated[static_cast<std::size_t>(c)])];
+      u[c] = std::clamp(u[c], info.lower_rad - slack, info.upper_rad + slack);
+    }
+  }
+  return moved;
+}
+
 }  // namespace hrp2::mpc

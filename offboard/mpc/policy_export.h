@@ -38,6 +38,15 @@ Status checkPolicyLayout(const mjModel* m);
 // torque == nullptr converts all. In place; kind becomes position.
 void convertToServoTargets(const double* k1, const double* k2, const std::uint8_t* torque, policy::Policy& p);
 
+// MuJoCo's joint limits are soft, so a plan (one iteration, long lag) can
+// sink a joint a little past its range, and the runtime refuses a policy
+// whose q* leaves the range by more than its margin (0.05 rad). Moves every
+// planned joint position back to within `slack` of its range and shifts u*
+// by K (x*_new ⊖ x*_old) so the control law u* + K (x ⊖ x*) is unchanged
+// for every x; position controls are then kept within `slack` of their own
+// range. Returns the largest distance a q* moved (0: none did).
+double bringPlanIntoJointRanges(policy::Policy& p, double slack);
+
 // Fills `out` (allocation-free within Policy's reserved capacity).
 // t_knot0_ns: robot-clock time of the solver's knot 0 (= t_apply).
 void exportPolicy(const solver::Ilqr& solver, policy::ControlKind kind, std::int64_t t_measured_ns,

@@ -85,6 +85,57 @@ TEST(ServoTargets, ReproduceThePlannedTorqueThroughTheServoLaw) {
   }
 }
 
+// A plan that sank a joint past its range: moved back in, the control law
+// u* + K (x ⊖ x*) is the same for any x, and the runtime accepts it.
+TEST(PlanLimits, AJointPastItsRangeIsMovedInWithTheSameControlLaw) {
+  std::mt19937 rng(3);
+  std::normal_distribution<double> N(0.0, 1.0);
+  policy::Policy p;
+  p.resize(3, hal::kNumJoints);
+  p.kind = policy::ControlKind::kPosition;
+  for (int a = 0; a < hal::kNumJoints; ++a) p.actuated[static_cast<std::size_t>(a)] = a;
+  for (int k = 0; k < p.n_knots; ++k) {
+    p.knot_ns[static_cast<std::size_t>(k)] = 1'000'000'000 + k * 20'000'000;
+    double* q = p.qAt(k);
+    q[3] = 1.0;  // base quaternion w
+    for (int j = 0; j < hal::kNumJoints; ++j) {
+      const auto& info = hal::joints()[static_cast<std::size_t>(j)];
+      q[hal::kJointQ0 + j] = 0.5 * (info.lower_rad + info.upper_rad);
+      p.uAt(k)[j] = q[hal::kJointQ0 + j];
+    }
+  }
+  for (double& x : p.K) x = 0.1 * N(rng);
+  p.t_measured_ns = p.t_apply_ns = 1'000'000'000;
+  const int chest = 13;
+  const double upper = hal::joints()[chest].upper_rad;
+  p.qAt(1)[hal::kJointQ0 + chest] = upper + 0.3;  // what the table phase did on the wall clock
+  ASSERT_FALSE(policy::validate(p, p.t_measured_ns, policy::ValidationLimits{}, 0, 0).ok());
+  const policy::Policy before = p;
+
+  const double moved = bringPlanIntoJointRanges(p, 0.04);
+  EXPECT_NEAR(moved, 0.26, 1e-12);
+  EXPECT_NEAR(p.qAt(1)[hal::kJointQ0 + chest], upper + 0.04, 1e-12);
+  EXPECT_TRUE(policy::validate(p, p.t_measured_ns, policy::ValidationLimits{}, 0, 0).ok());
+  // The same command for a state off the plan (only joint positions differ).
+  for (int k = 0; k < p.n_knots; ++k) {
+    std::vector<double> q(hal::kNumJoints);
+    for (int j = 0; j < hal::kNumJoints; ++j) q[static_cast<std::size_t>(j)] = before.qAt(k)[hal::kJointQ0 + j] + 0.01 * N(rng);
+    for (int c = 0; c < p.nu; ++c) {
+      double u0 = before.uAt(k)[c], u1 = p.uAt(k)[c];
+      for (int j = 0; j < hal::kNumJoints; ++j) {
+        const std::size_t col = static_cast<std::size_t>(c) * policy::kNdx + hal::kJointV0 + static_cast<std::size_t>(j);
+        u0 += before.KAt(k)[col] * (q[static_cast<std::size_t>(j)] - before.qAt(k)[hal::kJointQ0 + j]);
+        u1 += p.KAt(k)[col] * (q[static_cast<std::size_t>(j)] - p.qAt(k)[hal::kJointQ0 + j]);
+      }
+      EXPECT_NEAR(u1, u0, 1e-12) << "knot " << k << " control " << c;
+    }
+  }
+  // A plan inside its ranges is left alone.
+  policy::Policy inside = before;
+  inside.qAt(1)[hal::kJointQ0 + chest] = upper;
+  EXPECT_EQ(bringPlanIntoJointRanges(inside, 0.04), 0.0);
+}
+
 struct Solved {
   task::TaskInstance ti;
   std::vector<double> x0;
