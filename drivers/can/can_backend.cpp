@@ -36,14 +36,14 @@ Expected<std::unique_ptr<hal::Backend>> makeCanBackend(std::string_view args, co
   if (!parsed) return parsed.error();
   const hal::BackendArgs& a = parsed.value();
   static constexpr std::string_view kKeys[] = {"deadline", "heartbeat", "hb_timeout", "sdo_timeout", "boot_timeout",
-                                               "state_timeout", "bitrate", "max_load", "tau", "start"};
+                                               "state_timeout", "bitrate", "max_load", "following", "tau", "start"};
   for (const auto& [k, v] : a.named) {
     bool known = false;
     for (std::string_view key : kKeys) known = known || key == k;
     if (!known) {
       return makeError("can: unknown argument '" + k +
                        "' (deadline, heartbeat, hb_timeout, sdo_timeout, boot_timeout, state_timeout, bitrate, "
-                       "max_load, tau, start)");
+                       "max_load, following, tau, start)");
     }
   }
   if (a.positional.empty()) {
@@ -90,6 +90,10 @@ Expected<std::unique_ptr<hal::Backend>> makeCanBackend(std::string_view args, co
     if (!ml) return ml.error();
     if (!(*ml > 0)) return makeError("can: max_load must be > 0");
     o.max_load = *ml;
+    auto fw = a.number("following", o.following_window_rad, "can");
+    if (!fw) return fw.error();
+    if (!(*fw >= 0 && *fw <= 6.3)) return makeError("can: following must be in [0, 6.3] rad (0: the drives' own)");
+    o.following_window_rad = *fw;
   }
 
   std::vector<std::unique_ptr<FrameTransport>> buses;
@@ -136,7 +140,7 @@ Expected<std::unique_ptr<hal::Backend>> makeCanBackend(std::string_view args, co
 void registerCanBackend(hal::Registry& registry) {
   registry.add("can",
                "CiA 402 joint drives over CANopen: can:IFACE,... (SocketCAN, one per bus) | can:unix:PATH,... "
-               "(hrp2-vdrives) | can:virtual; options deadline=N,heartbeat=MS,hb_timeout=MS,bitrate=BPS,...",
+               "(hrp2-vdrives) | can:virtual; options deadline=N,heartbeat=MS,hb_timeout=MS,bitrate=BPS,following=RAD,...",
                makeCanBackend);
 }
 

@@ -52,6 +52,10 @@ struct MasterOptions {
   int sdo_timeout_ms = 200;       // each SDO round
   int boot_timeout_ms = 3000;     // all boot-ups after NMT reset communication
   int state_timeout_ms = 1000;    // each walk of the drive state machine
+  // Following error window (0x6065) written to every drive: a joint this far
+  // from its target is a drive fault (EMCY 0x8611). The HRP-2's servos sag
+  // under load and lag fast targets, so it is generous; 0 leaves the drive's own.
+  double following_window_rad = 0.5;
   // The worst-case bus load is checked against bitrate * max_load when the
   // backend is created; bitrate 0 skips the check (virtual buses).
   double bitrate = 1'000'000;

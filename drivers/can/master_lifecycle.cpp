@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <thread>
 
 #include "drivers/can/cia402_master.h"
@@ -208,6 +209,12 @@ Status Cia402Master::configureDrives() {
          return static_cast<std::uint32_t>(hal::radToCounts(j, hal::joints()[static_cast<std::size_t>(j)].upper_rad));
        }},
   };
+  if (opt_.following_window_rad > 0) {
+    const double w = opt_.following_window_rad;
+    items.push_back({"following error window", kFollowingErrorWindow, 0, 4, [w](int j, std::uint8_t) {
+                       return static_cast<std::uint32_t>(std::lround(w * hal::joints()[static_cast<std::size_t>(j)].counts_per_rad));
+                     }});
+  }
   auto addPdo = [&](bool rx, int num, canid_t base, const std::uint32_t* map, std::size_t n) {
     const std::uint16_t comm = static_cast<std::uint16_t>((rx ? kRpdoComm : kTpdoComm) + num - 1);
     const std::uint16_t mapi = static_cast<std::uint16_t>((rx ? kRpdoMap : kTpdoMap) + num - 1);

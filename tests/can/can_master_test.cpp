@@ -53,6 +53,8 @@ TEST(CanMaster, ConfigureLeavesEveryDriveConfiguredForCspAndSwitchedOn) {
               hal::radToCounts(j, J[static_cast<std::size_t>(j)].lower_rad));
     EXPECT_EQ(static_cast<std::int32_t>(object(d, cia402::kSoftwareLimits, 2)),
               hal::radToCounts(j, J[static_cast<std::size_t>(j)].upper_rad));
+    EXPECT_EQ(object(d, cia402::kFollowingErrorWindow, 0),  // 0.5 rad, not the drive's default
+              static_cast<std::uint32_t>(std::lround(0.5 * J[static_cast<std::size_t>(j)].counts_per_rad)));
     // RPDO1, TPDO1, TPDO2 as pdo_mapping.h says; the rest disabled.
     EXPECT_EQ(object(d, cia402::kRpdoComm, 1), 0x200 + n);
     EXPECT_EQ(object(d, cia402::kRpdoComm, 2), 1u);
@@ -427,6 +429,7 @@ TEST(CanBackend, ArgumentsAreCheckedWithClearMessages) {
   EXPECT_TRUE(contains(err("virtual,can0"), "'virtual' stands alone"));
   EXPECT_TRUE(contains(err("virtual,deadline=0"), "deadline must be an integer in 1.."));
   EXPECT_TRUE(contains(err("can0,tau=0.1"), "tau= and start="));
+  EXPECT_TRUE(contains(err("virtual,following=-1"), "following must be in [0, 6.3] rad"));
   EXPECT_TRUE(contains(err("hrp2nosuch0,hrp2nosuch1,hrp2nosuch2,hrp2nosuch3,hrp2nosuch4"), "hrp2nosuch0"));
   EXPECT_TRUE(contains(err("unix:/nonexistent/hrp2"), "is hrp2-vdrives listening"));
   hal::Registry reg;
