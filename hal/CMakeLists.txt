@@ -4,7 +4,8 @@ add_library(hrp2_hal
   robot_description.cpp
   backend.cpp
   registry.cpp
-  model_backend.cpp)
+  model_backend.cpp
+  base_source.cpp)
 target_include_directories(hrp2_hal PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hrp2_hal PUBLIC hrp2_rtcore)
 hrp2_target_defaults(hrp2_hal)

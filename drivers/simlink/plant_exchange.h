@@ -1,10 +1,11 @@
 // drivers/simlink/plant_exchange.h — what a simulated plant and the robot
 // runtime hand each other, wherever the plant runs.
 //
-// Owns the two wait-free hand-overs between the plant's physics loop and the
+// Owns the wait-free hand-overs between the plant's physics loop and the
 // runtime's RT thread: sensor frames out of the plant (with its health and,
 // when unhealthy, why), position commands into it (stamped with the runtime
-// clock). Both are InlineTripleBuffers of trivially copyable values, so one
+// clock), and a copy of each frame's base/IMU slot for a second reader (the
+// robot's IMU when the joints are read elsewhere, over CAN). All are InlineTripleBuffers of trivially copyable values, so one
 // PlantExchange works on the heap (the plant as a thread of hrp2-rt,
 // `--hal=sim:mode=wall`) and inside a shared-memory region (the plant as its
 // own process, hrp2-sim, and `--hal=shm` in hrp2-rt; see shared_region.h).
@@ -34,7 +35,15 @@ struct StampedCommand {
   hal::JointCommand cmd;
 };
 
+// The base/IMU slot alone, for a second reader (hrp2-rt's --base=shm while
+// the joints go through hrp2-vdrives and CAN).
+struct StampedBase {
+  std::int64_t stamp_ns = 0;
+  hal::BaseState base;
+};
+
 static_assert(std::is_trivially_copyable_v<PlantOutput>);
+static_assert(std::is_trivially_copyable_v<StampedBase>);
 static_assert(std::is_trivially_copyable_v<StampedCommand>);
 
 class PlantExchange {
@@ -43,6 +52,10 @@ class PlantExchange {
   void publishOutput(const PlantOutput& out) noexcept {
     sensors_.writeSlot() = out;
     sensors_.publish();
+    StampedBase& b = base_.writeSlot();
+    b.stamp_ns = out.frame.stamp_ns;
+    b.base = out.frame.base;
+    base_.publish();
   }
   // The newest command not taken before, or nullptr.
   const StampedCommand* takeCommand() noexcept {
@@ -58,6 +71,13 @@ class PlantExchange {
     sensors_.update();
     return sensors_.readSlot();
   }
+  // --- base reader (one thread; may be another process than the runtime's) ---
+  const StampedBase& latestBase() noexcept {
+    base_.update();
+    return base_.readSlot();
+  }
+
+  // --- runtime side, continued ---
   void publishCommand(const hal::JointCommand& cmd, std::int64_t stamp_ns) noexcept {
     StampedCommand& slot = commands_.writeSlot();
     slot.stamp_ns = stamp_ns;
@@ -69,6 +89,7 @@ class PlantExchange {
  private:
   rt::InlineTripleBuffer<PlantOutput> sensors_;
   rt::InlineTripleBuffer<StampedCommand> commands_;
+  rt::InlineTripleBuffer<StampedBase> base_;
   std::uint64_t taken_seq_ = 0;    // plant side
   std::uint64_t command_seq_ = 0;  // runtime side
 };

@@ -112,7 +112,7 @@ Expected<SharedRegion> SharedRegion::attach(std::string_view name_view, double w
 }
 
 SharedRegion::SharedRegion(SharedRegion&& o) noexcept
-    : name_(std::move(o.name_)), layout_(o.layout_), owner_(o.owner_), claimed_(o.claimed_) {
+    : name_(std::move(o.name_)), layout_(o.layout_), owner_(o.owner_), claimed_(o.claimed_), role_(o.role_) {
   o.layout_ = nullptr;
   o.claimed_ = false;
 }
@@ -124,6 +124,7 @@ SharedRegion& SharedRegion::operator=(SharedRegion&& o) noexcept {
     layout_ = o.layout_;
     owner_ = o.owner_;
     claimed_ = o.claimed_;
+    role_ = o.role_;
     o.layout_ = nullptr;
     o.claimed_ = false;
   }
@@ -144,25 +145,30 @@ void SharedRegion::reset() noexcept {
   layout_ = nullptr;
 }
 
-Status SharedRegion::claim() {
+Status SharedRegion::claim(Role role) {
+  std::atomic<std::int32_t>& slot = role == Role::kBase ? layout_->base_reader_pid : layout_->client_pid;
   const auto me = static_cast<std::int32_t>(::getpid());
-  std::int32_t holder = layout_->client_pid.load(std::memory_order_acquire);
+  std::int32_t holder = slot.load(std::memory_order_acquire);
   for (;;) {
     if (holder == me) break;
     if (holder != 0 && processAlive(holder)) {
-      return makeError("shm " + name_ + ": the simulated robot is already driven by pid " + std::to_string(holder));
+      return makeError("shm " + name_ + (role == Role::kBase ? ": the simulated robot's base is already read by pid "
+                                                            : ": the simulated robot is already driven by pid ") +
+                       std::to_string(holder));
     }
     // Free, or its holder died without releasing it: take it.
-    if (layout_->client_pid.compare_exchange_weak(holder, me, std::memory_order_acq_rel)) break;
+    if (slot.compare_exchange_weak(holder, me, std::memory_order_acq_rel)) break;
   }
   claimed_ = true;
+  role_ = role;
   return Status::Ok();
 }
 
 void SharedRegion::release() noexcept {
   if (!claimed_ || layout_ == nullptr) return;
+  std::atomic<std::int32_t>& slot = role_ == Role::kBase ? layout_->base_reader_pid : layout_->client_pid;
   std::int32_t me = static_cast<std::int32_t>(::getpid());
-  layout_->client_pid.compare_exchange_strong(me, 0, std::memory_order_acq_rel);
+  slot.compare_exchange_strong(me, 0, std::memory_order_acq_rel);
   claimed_ = false;
 }
 

@@ -3,8 +3,8 @@
 // Owns the POSIX shared-memory region (shm_open + mmap) through which a
 // plant in another process (hrp2-sim) and hrp2-rt's `--hal=shm` backend
 // meet: a header checked on attach (magic, layout version, size), the
-// server's and the client's pids (one client at a time; a dead client's
-// claim is taken over), a reset request/acknowledge pair (the runtime's
+// server's and the clients' pids (one runtime and one base reader at a time;
+// a dead client's claim is taken over), a reset request/acknowledge pair (the runtime's
 // recover() asks the plant to stand the robot up again), and the
 // PlantExchange. The server creates and initialises the region and unlinks
 // its name on exit; a client maps an existing one. Both sides must be the
@@ -22,7 +22,7 @@
 namespace hrp2::simlink {
 
 inline constexpr std::uint64_t kRegionMagic = 0x4852'5032'5349'4d31ull;  // "HRP2SIM1"
-inline constexpr std::uint32_t kRegionVersion = 1;
+inline constexpr std::uint32_t kRegionVersion = 2;
 inline constexpr const char* kDefaultRegionName = "/hrp2-sim";
 
 struct RegionLayout {
@@ -32,6 +32,7 @@ struct RegionLayout {
   std::atomic<std::uint32_t> ready{0};          // 1 once the server's first frame is out
   std::atomic<std::int32_t> server_pid{0};
   std::atomic<std::int32_t> client_pid{0};
+  std::atomic<std::int32_t> base_reader_pid{0};  // the reader of exchange.latestBase()
   std::atomic<std::uint32_t> reset_requests{0};  // client increments
   std::atomic<std::uint32_t> resets_done{0};     // server acknowledges
   std::atomic<std::int64_t> physics_period_ns{0};
@@ -62,9 +63,11 @@ class SharedRegion {
   const RegionLayout& layout() const noexcept { return *layout_; }
   const std::string& name() const noexcept { return name_; }
 
-  // Client: claim the region for this process (refused while another live
-  // process holds it); release() gives it back.
-  Status claim();
+  // Client: claim the region's runtime end (or, with `role` kBase, its base
+  // reader end) for this process, refused while another live process holds
+  // it; release() gives it back.
+  enum class Role : std::uint8_t { kRuntime, kBase };
+  Status claim(Role role = Role::kRuntime);
   void release() noexcept;
 
  private:
@@ -74,6 +77,7 @@ class SharedRegion {
   RegionLayout* layout_ = nullptr;
   bool owner_ = false;
   bool claimed_ = false;
+  Role role_ = Role::kRuntime;
 };
 
 // Checks a name: "/" then 1..200 characters of [A-Za-z0-9._-].

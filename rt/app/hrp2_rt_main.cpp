@@ -1,6 +1,7 @@
 // rt/app/hrp2_rt_main.cpp — hrp2-rt, the onboard binary.
 //
-// Parses flags, builds the clock, the HAL backend, the policy source and the
+// Parses flags, builds the clock, the HAL backend (with --base, its base/IMU
+// slot from a source beside it), the policy source and the
 // state sink they name, runs the Runtime, prints a status line once a second
 // from this (non-RT) thread, and on SIGINT/SIGTERM or --duration stops and
 // prints a summary. SIGUSR1 re-arms the watchdog. Exit codes: 0 done,
@@ -13,6 +14,7 @@
 #include <memory>
 #include <string>
 
+#include "drivers/simlink/shm_base_source.h"
 #include "hal/registry.h"
 #include "rt/app/link_factory.h"
 #include "rt/app/status_line.h"
@@ -32,7 +34,7 @@ int main(int argc, char** argv) {
   using namespace hrp2;
   CLI::App app{"hrp2-rt: the HRP-2 robot-side runtime (RT joint loop executing MPC policies)"};
   std::string hal_spec = "model", policy_spec = "none", state_spec = "none", mode_text = "feedback";
-  std::string clock_text = "wall", log_path;
+  std::string clock_text = "wall", log_path, base_spec = "none";
   double rate = 200.0, duration = 0.0, status_every = 1.0, hold_ms = 400.0, damp_ms = 2000.0, max_age_ms = 1000.0;
   double lockstep_lag_ms = 100.0;
   int priority = 80, cpu = -1, state_every = 1;
@@ -42,6 +44,8 @@ int main(int argc, char** argv) {
   rt::registerBuiltinBackends(registry);
 
   app.add_option("--hal", hal_spec, "HAL backend NAME[:ARGS]; this build has:\n" + registry.help())->capture_default_str();
+  app.add_option("--base", base_spec, "base/IMU source beside the HAL's joints: " + simlink::baseSourceHelp())
+      ->capture_default_str();
   app.add_option("--rate", rate, "RT loop rate in Hz")->check(CLI::Range(1.0, 1000.0))->capture_default_str();
   app.add_option("--policy", policy_spec, "policy source: " + rt::policySourceHelp())->capture_default_str();
   app.add_option("--state", state_spec, "robot-state sink: " + rt::stateSinkHelp())->capture_default_str();
@@ -106,8 +110,10 @@ int main(int argc, char** argv) {
   }
 
   hal::BackendContext ctx{clock.get(), cfg.loop.period_ns};
-  auto backend = registry.create(hal_spec, ctx);
-  if (!backend) return fail(3, "HAL: " + backend.error().message);
+  auto joints = registry.create(hal_spec, ctx);
+  if (!joints) return fail(3, "HAL: " + joints.error().message);
+  auto backend = simlink::withBaseSource(base_spec, std::move(joints.value()), *clock);
+  if (!backend) return fail(2, backend.error().message);
 
   auto made = rt::makeRobotLinks(policy_spec, state_spec, *clock);
   if (auto* err = std::get_if<rt::LinkError>(&made)) return fail(err->exit_code, "policy/state: " + err->message);

@@ -1,12 +1,9 @@
 #!/usr/bin/env bash
 # make hil: the paper's three experiments, each in lockstep (exact) and on
 # the wall clock (real time on this machine), with their figures; then the
-# upper-body experiment once more over the hardware's code path (hrp2-sim
-# <-> hrp2-vdrives <-> CAN <-> hrp2-rt --hal=can; the CAN HAL has no IMU,
-# so the balancing experiments need the base state it lacks, and the
-# upper-body one is judged with holds within 5 cm instead of 3: the runtime
-# reports the plan's base for the robot's, and the base's real sway, which
-# no sensor sees, costs 1.5-4 cm at the hand). Prints a
+# whole-body experiment once more over the hardware's code path: hrp2-sim
+# <-> hrp2-vdrives (30 CiA 402 drives) <-> CAN <-> hrp2-rt --hal=can, with
+# the IMU and base pose beside the bus (--base=shm). Prints a
 # RESULT scenario line per run and exits non-zero if any run failed its
 # criteria. usage: hil.sh BUILD_DIR OUT_DIR [lockstep|wallclock|both]
 set -uo pipefail
@@ -21,13 +18,12 @@ runs=()
 for s in upper_body whole_body multi_contact; do
   for m in $modes; do runs+=("$s:$m:sim"); done
 done
-[[ " $modes " == *" wallclock "* ]] && runs+=("upper_body:wallclock:can")
+[[ " $modes " == *" wallclock "* ]] && runs+=("whole_body:wallclock:can")
 for r in "${runs[@]}"; do
   IFS=: read -r s m robot <<< "$r"
   dir="$out/${s}_$m"; [ "$robot" = sim ] || dir="${dir}_$robot"
   echo "=== $s ($m, robot $robot) -> $dir"
-  extra=(); [ "$robot" = can ] && extra=(--eval-args "--max-hand-error-cm 5")
-  bash "$here/run_scenario.sh" "$s" "$m" "$dir" --build "$build" --robot "$robot" "${extra[@]}" | tee "$dir.txt"
+  bash "$here/run_scenario.sh" "$s" "$m" "$dir" --build "$build" --robot "$robot" | tee "$dir.txt"
   rc=${PIPESTATUS[0]}
   [ "$rc" -eq 0 ] || fails=$((fails + 1))
   line=$(grep '^RESULT scenario' "$dir.txt")

@@ -5,8 +5,9 @@
 #   sim  the MuJoCo plant inside hrp2-rt (--hal=sim; lockstep or wall clock)
 #   shm  hrp2-sim in its own process, hrp2-rt --hal=shm (wall clock)
 #   can  hrp2-sim <-shm-> hrp2-vdrives (30 CiA 402 drives) <-CAN over AF_UNIX->
-#        hrp2-rt --hal=can, the hardware's code path (wall clock; no IMU on
-#        the bus, so the runtime has no base orientation)
+#        hrp2-rt --hal=can, the hardware's code path (wall clock), with the
+#        IMU and base pose read beside the bus from hrp2-sim (--base=shm), as
+#        the robot's chest IMU is
 #
 # usage: run_scenario.sh NAME lockstep|wallclock OUT_DIR --build DIR [--domain N]
 #          [--robot sim|shm|can] [--lag-ms MS] [--tau-ms MS] [--tracking MODE] [--sim K=V,...]
@@ -82,6 +83,7 @@ trap 'kill $mpc_pid 2>/dev/null || true' EXIT
 
 # The robot's side: the plant where --robot puts it, and the HAL that reaches it.
 helpers=()
+base=none
 hal="sim:mode=$sim_mode,scene=$SCENE,log=$out/gt.csv$sim_extra"
 if [ "$robot" != sim ]; then
   shm="/hrp2-sim-$domain-$$"
@@ -96,11 +98,12 @@ if [ "$robot" = can ]; then
   for _ in $(seq 300); do [ -S "$out/can4.sock" ] && break; sleep 0.1; done
   # SYNC deadline of 40 periods (200 ms): these are shared VMs, not a robot's bus.
   hal="can:$(IFS=,; echo "${buses[*]}"),deadline=40"
+  base="shm:name=$shm,wait_s=30"
 fi
 trap 'kill $mpc_pid ${helpers[*]} 2>/dev/null || true' EXIT
 
 set +e
-"$build/rt/app/hrp2-rt" --clock=$clock --hal="$hal" \
+"$build/rt/app/hrp2-rt" --clock=$clock --hal="$hal" --base="$base" \
   --policy="$link" --state=dds --duration="$DURATION" --lockstep-lag-ms="$lag_ms" --mode="$TRACKING" \
   --log="$out/rt.csv" --status-every 2 > "$out/rt.txt" 2> "$out/rt.err"
 rt_rc=$?

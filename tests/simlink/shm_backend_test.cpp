@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "drivers/simlink/shm_backend.h"
+#include "drivers/simlink/shm_base_source.h"
 #include "rt/alloc_guard.h"
 #include "rt/clock.h"
 
@@ -204,6 +205,58 @@ TEST(ShmBackend, AFallenPlantIsAPlantFaultAndRecoverAsksForAReset) {
   EXPECT_EQ(server.layout().resets_done.load(), 1u);
   ASSERT_TRUE(c.backend->activate().ok());
   EXPECT_EQ(c.backend->read(f), hal::IoStatus::kOk);
+}
+
+// The base tap: a second reader (hrp2-rt --base=shm while hrp2-vdrives
+// drives the joints) gets each frame's base slot, and only one such reader.
+TEST(ShmBaseSource, ReadsTheBaseBesideTheRuntimeEndAndOnlyOneReaderAtATime) {
+  const std::string name = uniqueName("base");
+  SharedRegion server = makeServer(name, rt::monotonicNowNs());
+  Client joints;
+  ASSERT_TRUE(joints.configure("name=" + name + ",wait_s=0.05").ok());  // the runtime end is taken
+  ShmBaseSource imu(name, 0.05);
+  ASSERT_TRUE(imu.open().ok());  // the base end is its own
+  EXPECT_EQ(server.layout().base_reader_pid.load(), static_cast<std::int32_t>(::getpid()));
+  PlantOutput out;
+  out.frame.stamp_ns = 12345;
+  out.frame.base.has_orientation = true;
+  out.frame.base.quat = {0.0, 1.0, 0.0, 0.0};
+  server.layout().exchange.publishOutput(out);
+  hal::BaseState b;
+  std::int64_t stamp = 0;
+  ASSERT_TRUE(imu.read(b, stamp));
+  EXPECT_EQ(stamp, 12345);
+  EXPECT_TRUE(b.has_orientation);
+  EXPECT_DOUBLE_EQ(b.quat[1], 1.0);
+  // The runtime end still sees its frames.
+  hal::SensorFrame f;
+  ASSERT_TRUE(joints.backend->activate().ok());
+  EXPECT_EQ(joints.backend->read(f), hal::IoStatus::kFault);  // stamp 12345 ns: long stale, as it should be
+  // Another live process reading the base: refused, naming it.
+  const pid_t other = ::fork();
+  if (other == 0) {
+    ::pause();
+    ::_exit(0);
+  }
+  server.layout().base_reader_pid.store(other);
+  ShmBaseSource second(name, 0.05);
+  Status st = second.open();
+  ::kill(other, SIGKILL);
+  ::waitpid(other, nullptr, 0);
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.error().message.find("base is already read by pid " + std::to_string(other)), std::string::npos)
+      << st.error().message;
+  // A server that exited: no base.
+  server.layout().server_pid.store(0);
+  EXPECT_FALSE(imu.read(b, stamp));
+  // Specs.
+  rt::WallClock clock;
+  auto none = withBaseSource("none", nullptr, clock);
+  ASSERT_TRUE(none.ok());
+  EXPECT_EQ(none.value(), nullptr);
+  auto bad = withBaseSource("imu:x", nullptr, clock);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("shm[:name="), std::string::npos);
 }
 
 // The forked server of the test below.
