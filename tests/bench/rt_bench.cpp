@@ -100,6 +100,9 @@ BENCHMARK(BM_TickComputeFeedback);
 
 class Capture : public benchmark::ConsoleReporter {
  public:
+  // Plain text: a custom reporter does not follow --benchmark_color, and the
+  // RESULT lines after the table must start their line.
+  Capture() : ConsoleReporter(OO_Tabular) {}
   // Keeps the median of the repetitions (or the single run) per benchmark.
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const auto& r : runs) {
