@@ -22,6 +22,11 @@ timespec toTimespec(std::int64_t t_ns) {
 }
 }  // namespace
 
+void sleepForNs(std::int64_t ns) noexcept {
+  const timespec ts = toTimespec(ns);
+  nanosleep(&ts, nullptr);
+}
+
 void WallClock::sleepUntil(std::int64_t t_ns) noexcept {
   if (cancelled_.load(std::memory_order_relaxed)) return;
   const timespec ts = toTimespec(t_ns);
@@ -52,8 +57,7 @@ void SimClock::sleepUntil(std::int64_t t_ns) noexcept {
       if (++spins < 64) {
         sched_yield();
       } else {
-        const timespec pause{0, 20'000};
-        nanosleep(&pause, nullptr);
+        sleepForNs(20'000);
       }
     }
     gate_wait_ns_.fetch_add(monotonicNowNs() - t0, std::memory_order_relaxed);
@@ -72,8 +76,7 @@ bool waitUntil(const Clock& clock, std::int64_t t_ns, std::int64_t real_timeout_
   }
   while (clock.nowNs() < t_ns) {
     if (monotonicNowNs() >= deadline) return false;
-    const timespec pause{0, 50'000};
-    nanosleep(&pause, nullptr);
+    sleepForNs(50'000);
   }
   return true;
 }

@@ -20,6 +20,9 @@ inline constexpr std::int64_t kNsPerUs = 1'000;
 
 // CLOCK_MONOTONIC in ns, for measuring real compute time in any mode.
 std::int64_t monotonicNowNs() noexcept;
+// Sleeps ns of real time (relative; returns early on a signal). For the
+// non-RT threads' polling pauses, whatever the runtime's clock.
+void sleepForNs(std::int64_t ns) noexcept;
 
 class Clock {
  public:

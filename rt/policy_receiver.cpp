@@ -4,7 +4,6 @@
 #include <pthread.h>
 
 #include <climits>
-#include <ctime>
 
 #include <utility>
 
@@ -26,8 +25,7 @@ void PolicyReceiver::waitForRtTick() const {
   if (rt_done_ns_ == nullptr || !clock_.simulated()) return;
   const std::int64_t now = clock_.nowNs();
   while (rt_done_ns_->load(std::memory_order_acquire) < now && !stop_.load(std::memory_order_acquire)) {
-    const timespec pause{0, 20'000};
-    nanosleep(&pause, nullptr);
+    sleepForNs(20'000);
   }
 }
 

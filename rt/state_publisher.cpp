@@ -7,7 +7,6 @@
 
 #include <cerrno>
 #include <cstring>
-#include <ctime>
 
 namespace hrp2::rt {
 
@@ -32,8 +31,7 @@ Status StatePublisher::start() {
     pthread_setname_np(pthread_self(), "hrp2-rt-pub");
     while (!stop_.load(std::memory_order_acquire)) {
       drain();
-      const timespec pause{0, 1'000'000};  // 1 ms: the ring holds ~1 s at 1 kHz
-      nanosleep(&pause, nullptr);
+      sleepForNs(kNsPerMs);  // the ring holds ~1 s at 1 kHz
     }
     drain();
   });

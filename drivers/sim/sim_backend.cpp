@@ -1,19 +1,11 @@
 // drivers/sim/sim_backend.cpp — the sim backend's modes and RT exchange.
 #include "drivers/sim/sim_backend.h"
 
-#include <cerrno>
-#include <ctime>
+#include <cmath>
+
+#include "rt/clock.h"
 
 namespace hrp2::sim {
-
-namespace {
-timespec toTimespec(std::int64_t t_ns) {
-  timespec ts{};
-  ts.tv_sec = static_cast<time_t>(t_ns / rt::kNsPerSec);
-  ts.tv_nsec = static_cast<long>(t_ns % rt::kNsPerSec);
-  return ts;
-}
-}  // namespace
 
 SimBackend::SimBackend(const SimConfig& cfg, const hal::BackendContext& ctx, bool lockstep)
     : cfg_(cfg),
@@ -140,10 +132,9 @@ void SimBackend::physicsLoop() noexcept {
   const std::int64_t dt_ns = static_cast<std::int64_t>(std::llround(plant_->timestep() * 1e9));
   std::int64_t next = clockTime(plant_->time()) + dt_ns;
   simlink::PlantOutput out;
+  rt::WallClock pace;  // absolute CLOCK_MONOTONIC deadlines
   while (!stop_physics_.load(std::memory_order_acquire)) {
-    const timespec ts = toTimespec(next);
-    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
-    }
+    pace.sleepUntil(next);
     if (const simlink::StampedCommand* c = exchange_->takeCommand()) plant_->command(c->cmd, plantTime(c->stamp_ns));
     if (plant_->health() == PlantHealth::kOk) {
       plant_->step();

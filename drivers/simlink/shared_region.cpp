@@ -9,7 +9,6 @@
 
 #include <cerrno>
 #include <cstring>
-#include <ctime>
 #include <new>
 
 #include "rt/clock.h"
@@ -20,11 +19,6 @@ namespace {
 std::string sysError(const std::string& what) { return what + ": " + std::strerror(errno); }
 
 bool processAlive(std::int32_t pid) { return pid > 0 && (::kill(pid, 0) == 0 || errno == EPERM); }
-
-void sleepMs(int ms) {
-  timespec ts{0, ms * 1'000'000L};
-  nanosleep(&ts, nullptr);
-}
 }  // namespace
 
 Status checkRegionName(std::string_view name) {
@@ -107,7 +101,7 @@ Expected<SharedRegion> SharedRegion::attach(std::string_view name_view, double w
     if (rt::monotonicNowNs() >= deadline) {
       return makeError("shm " + name + ": " + last + " (waited " + std::to_string(wait_s) + " s)");
     }
-    sleepMs(10);
+    rt::sleepForNs(10 * rt::kNsPerMs);
   }
 }
 

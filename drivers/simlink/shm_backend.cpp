@@ -3,7 +3,8 @@
 
 #include <cmath>
 #include <cstdio>
-#include <ctime>
+
+#include "rt/clock.h"
 
 namespace hrp2::simlink {
 
@@ -47,8 +48,7 @@ Status ShmBackend::onRecover() {
   while (static_cast<std::int32_t>(l.resets_done.load(std::memory_order_acquire) - want) < 0) {
     if (l.server_pid.load(std::memory_order_acquire) == 0) return makeError("shm: hrp2-sim has exited; restart it");
     if (rt::monotonicNowNs() > deadline) return makeError("shm: hrp2-sim did not reset the robot within 5 s");
-    timespec ts{0, 5'000'000};
-    nanosleep(&ts, nullptr);
+    rt::sleepForNs(5 * rt::kNsPerMs);
   }
   return Status::Ok();
 }

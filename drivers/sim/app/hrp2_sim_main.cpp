@@ -14,7 +14,6 @@
 
 #include <csignal>
 #include <cstdio>
-#include <ctime>
 #include <memory>
 #include <string>
 
@@ -30,11 +29,6 @@ void onSignal(int) { g_stop = 1; }
 int fail(int code, const std::string& line) {
   std::fprintf(stderr, "hrp2-sim: %s\n", line.c_str());
   return code;
-}
-
-void sleepMs(long ms) {
-  timespec ts{ms / 1000, (ms % 1000) * 1'000'000L};
-  nanosleep(&ts, nullptr);
 }
 
 }  // namespace
@@ -83,7 +77,7 @@ int main(int argc, char** argv) {
   std::int32_t client = 0;
   std::uint32_t resets = 0;
   while (g_stop == 0 && (duration <= 0.0 || clock.nowNs() - t0 < static_cast<std::int64_t>(duration * 1e9))) {
-    sleepMs(10);
+    rt::sleepForNs(10 * rt::kNsPerMs);
     layout.physics_overruns.store(backend->physicsOverruns(), std::memory_order_relaxed);
     if (const std::int32_t c = layout.client_pid.load(std::memory_order_acquire); c != client) {
       if (c != 0) std::fprintf(stderr, "hrp2-sim: hrp2-rt pid %d attached\n", c);
