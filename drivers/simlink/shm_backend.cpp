@@ -32,6 +32,12 @@ Expected<ShmConfig> parseShmConfig(std::string_view args) {
   return cfg;
 }
 
+std::optional<std::string_view> shmSpecArgs(std::string_view spec) noexcept {
+  if (spec == "shm") return std::string_view{};
+  if (spec.rfind("shm:", 0) == 0) return spec.substr(4);
+  return std::nullopt;
+}
+
 Status ShmBackend::onConfigure() {
   auto region = SharedRegion::attach(cfg_.name, cfg_.wait_s);
   if (!region) return makeError("shm: " + region.error().message);

@@ -30,6 +30,9 @@ struct ShmConfig {
 };
 
 Expected<ShmConfig> parseShmConfig(std::string_view args);
+// A spec naming the shm link ("shm" or "shm:ARGS", as --plant and --base
+// take it): its ARGS; nullopt for any other spec.
+std::optional<std::string_view> shmSpecArgs(std::string_view spec) noexcept;
 
 class ShmBackend final : public hal::Backend {
  public:

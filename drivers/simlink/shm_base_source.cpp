@@ -27,10 +27,9 @@ std::string baseSourceHelp() { return "none | shm[:name=/hrp2-sim,wait_s=10,stal
 Expected<std::unique_ptr<hal::Backend>> withBaseSource(std::string_view spec, std::unique_ptr<hal::Backend> joints,
                                                         rt::Clock& clock) {
   if (spec == "none") return joints;
-  if (spec != "shm" && spec.rfind("shm:", 0) != 0) {
-    return makeError("--base '" + std::string(spec) + "': want " + baseSourceHelp());
-  }
-  auto cfg = parseShmConfig(spec.size() > 4 ? spec.substr(4) : std::string_view{});
+  const auto args = shmSpecArgs(spec);
+  if (!args) return makeError("--base '" + std::string(spec) + "': want " + baseSourceHelp());
+  auto cfg = parseShmConfig(*args);
   if (!cfg) return makeError("--base: " + cfg.error().message);
   if (clock.simulated()) return makeError("--base=shm: hrp2-sim runs on the wall clock");
   auto source = std::make_unique<ShmBaseSource>(cfg->name, cfg->wait_s);

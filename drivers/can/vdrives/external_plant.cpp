@@ -26,11 +26,9 @@ Expected<std::unique_ptr<ExternalPlant>> ExternalPlant::create(std::unique_ptr<h
 }
 
 Expected<std::unique_ptr<ExternalPlant>> ExternalPlant::fromSpec(std::string_view spec, rt::Clock& clock) {
-  if (spec != "shm" && spec.rfind("shm:", 0) != 0) {
-    return makeError("--plant '" + std::string(spec) + "': want model or shm[:name=/hrp2-sim,wait_s=..,stale_ms=..]");
-  }
-  const std::string_view args = spec.size() > 4 ? spec.substr(4) : std::string_view{};
-  auto b = simlink::makeShmBackend(args, hal::BackendContext{&clock, 1'000'000});
+  const auto args = simlink::shmSpecArgs(spec);
+  if (!args) return makeError("--plant '" + std::string(spec) + "': want model or shm[:name=/hrp2-sim,wait_s=..,stale_ms=..]");
+  auto b = simlink::makeShmBackend(*args, hal::BackendContext{&clock, 1'000'000});
   if (!b) return b.error();
   if (Status st = b.value()->configure(); !st) return st.error();
   return create(std::move(b.value()));
