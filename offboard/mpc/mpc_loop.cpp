@@ -17,9 +17,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// How far past its range a planned joint may stay (the runtime refuses 0.05).
-constexpr double kPlanLimitSlackRad = 0.04;
-
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 void accumulate(CycleReport& r, const solver::IterationStats& it) {

@@ -63,7 +63,7 @@ void convertToServoTargets(const double* k1, const double* k2, const std::uint8_
       // A servo cannot be sent beyond its joint's range (the runtime refuses
       // such a policy); against a limit the planned torque is the limit's.
       const auto& info = hal::joints()[static_cast<std::size_t>(j)];
-      u[c] = std::clamp(q[hal::kJointQ0 + j] + (u[c] + k2[c] * v[hal::kJointV0 + j]) * inv, info.lower_rad - 0.04, info.upper_rad + 0.04);
+      u[c] = std::clamp(q[hal::kJointQ0 + j] + (u[c] + k2[c] * v[hal::kJointV0 + j]) * inv, info.lower_rad - kPlanLimitSlackRad, info.upper_rad + kPlanLimitSlackRad);
       double* row = K + static_cast<std::ptrdiff_t>(c) * ndx;
       for (int i = 0; i < ndx; ++i) row[i] *= inv;
       row[hal::kJointV0 + j] += 1.0;                          // S_q: dq of joint j

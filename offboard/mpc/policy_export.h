@@ -47,6 +47,10 @@ void convertToServoTargets(const double* k1, const double* k2, const std::uint8_
 // range. Returns the largest distance a q* moved (0: none did).
 double bringPlanIntoJointRanges(policy::Policy& p, double slack);
 
+// How far past its joint's range a planned position or servo target may
+// stay: inside the runtime's validation margin (0.05 rad for q*).
+inline constexpr double kPlanLimitSlackRad = 0.04;
+
 // Fills `out` (allocation-free within Policy's reserved capacity).
 // t_knot0_ns: robot-clock time of the solver's knot 0 (= t_apply).
 void exportPolicy(const solver::Ilqr& solver, policy::ControlKind kind, std::int64_t t_measured_ns,
