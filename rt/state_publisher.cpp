@@ -47,18 +47,9 @@ void StatePublisher::stop() {
   }
 }
 
-bool StatePublisher::latest(TickRecord& out) {
-  if (latest_.update()) have_latest_ = true;
-  if (!have_latest_) return false;
-  out = latest_.readSlot();
-  return true;
-}
-
 void StatePublisher::drain() {
   TickRecord r;
-  bool any = false;
   while (ring_.tryPop(r)) {
-    any = true;
     if (log_ != nullptr) writeCsv(r);
     const bool due = cfg_.cadence != nullptr ? cfg_.cadence->shouldPublish(r.stamp_ns)
                                              : r.tick % static_cast<std::uint64_t>(cfg_.state_every) == 0;
@@ -78,10 +69,6 @@ void StatePublisher::drain() {
       last_sent_ = m;
       last_sent_real_ns_ = monotonicNowNs();
     }
-  }
-  if (any) {
-    latest_.writeSlot() = r;
-    latest_.publish();
   }
   constexpr std::int64_t kRepeatNs = 200'000'000;
   if (sink_ != nullptr && cfg_.cadence != nullptr && cfg_.cadence->awaitingAnswer() &&

@@ -16,7 +16,6 @@
 #include "policy/link.h"
 #include "rt/error.h"
 #include "rt/telemetry.h"
-#include "rt/triple_buffer.h"
 
 namespace hrp2::rt {
 
@@ -44,8 +43,6 @@ class StatePublisher {
   std::uint64_t published() const noexcept { return published_.load(std::memory_order_relaxed); }
   std::uint64_t logged() const noexcept { return logged_.load(std::memory_order_relaxed); }
   std::uint64_t repeated() const noexcept { return repeats_.load(std::memory_order_relaxed); }
-  // The newest record drained (for the status line). One reader thread only.
-  bool latest(TickRecord& out);
 
  private:
   void drain();
@@ -62,8 +59,6 @@ class StatePublisher {
   policy::RobotStateMsg last_sent_;   // lockstep: repeated while unanswered
   std::int64_t last_sent_real_ns_ = 0;
   std::atomic<std::uint64_t> repeats_{0};
-  TripleBuffer<TickRecord> latest_;
-  bool have_latest_ = false;  // reader side
 };
 
 }  // namespace hrp2::rt
