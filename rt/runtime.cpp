@@ -2,7 +2,6 @@
 #include "rt/runtime.h"
 
 #include <algorithm>
-#include <cmath>
 
 #include "rt/alloc_guard.h"
 
@@ -104,13 +103,9 @@ bool Runtime::tick(const TickInfo& info) noexcept {
   const std::int64_t t_start = monotonicNowNs();
   const hal::IoStatus rs = hal_.read(frame_);
   const bool hal_fault = rs == hal::IoStatus::kFault || hal_.state() == hal::Lifecycle::kError;
-  if (rs != hal::IoStatus::kOk) hal_errors_.fetch_add(1, std::memory_order_relaxed);
   const std::int64_t now = clock_.nowNs();
 
-  if (plans_->update()) {
-    have_plan_ = true;
-    switches_.fetch_add(1, std::memory_order_relaxed);
-  }
+  if (plans_->update()) have_plan_ = true;
   const policy::TickPlan* plan = have_plan_ ? &plans_->readSlot() : nullptr;
   const int raw_tick = plan ? plan->tickAt(now) : -1;
   const bool covers = plan != nullptr && raw_tick >= 0 && raw_tick < plan->n_ticks;
@@ -153,9 +148,6 @@ bool Runtime::tick(const TickInfo& info) noexcept {
       cmd_.qd.fill(0.0);
       break;
   }
-  bool finite = true;
-  for (double q : cmd_.q) finite = finite && std::isfinite(q);
-  if (!finite) nonfinite_.fetch_add(1, std::memory_order_relaxed);
   const double dt = static_cast<double>(cfg_.loop.period_ns) * 1e-9;
   const policy::CommandLimitStats lim = policy::limitCommand(cmd_.q, last_cmd_, dt);
   if (lim.clamped_to_limits + lim.rate_limited > 0) clamped_ticks_.fetch_add(1, std::memory_order_relaxed);
@@ -196,10 +188,7 @@ RuntimeStatus Runtime::status() const {
   s.allocations_measured = alloc_guard::interposed();
   s.telemetry_dropped = ring_->dropped();
   s.hal_refused = hal_.refusedWrites();
-  s.hal_errors = hal_errors_.load(std::memory_order_relaxed);
   s.clamped_ticks = clamped_ticks_.load(std::memory_order_relaxed);
-  s.nonfinite_commands = nonfinite_.load(std::memory_order_relaxed);
-  s.plan_switches = switches_.load(std::memory_order_relaxed);
   s.hal_state = hal_.state();
   if (s.hal_state == hal::Lifecycle::kError) s.hal_fault = hal_.fault();
   s.tracking = mode_.load(std::memory_order_relaxed);

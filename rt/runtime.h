@@ -51,8 +51,8 @@ struct RuntimeStatus {
   std::uint64_t rt_allocations = 0, rt_frees = 0;
   bool allocations_measured = false;
   std::uint64_t telemetry_dropped = 0;
-  std::uint64_t hal_refused = 0, hal_errors = 0;
-  std::uint64_t clamped_ticks = 0, nonfinite_commands = 0, plan_switches = 0;
+  std::uint64_t hal_refused = 0;
+  std::uint64_t clamped_ticks = 0;
   hal::Lifecycle hal_state = hal::Lifecycle::kUnconfigured;
   hal::Fault hal_fault;
   policy::TrackingMode tracking = policy::TrackingMode::kFeedback;
@@ -116,7 +116,7 @@ class Runtime {
   std::array<double, 7> last_base_q_{0, 0, hal::kHalfSittingWaistHeight, 1, 0, 0, 0};
 
   // Counters written by the tick, read by status().
-  std::atomic<std::uint64_t> hal_errors_{0}, clamped_ticks_{0}, nonfinite_{0}, switches_{0};
+  std::atomic<std::uint64_t> clamped_ticks_{0};
   std::atomic<std::int64_t> policy_age_{-1};
   std::atomic<std::int64_t> rt_done_ns_{INT64_MIN};  // clock time of the last finished tick
 };
