@@ -66,7 +66,7 @@ class Reader {
 Status writePolicyFile(const std::string& path, const std::vector<Policy>& policies) {
   File f(std::fopen(path.c_str(), "wb"));
   if (!f) return makeError("cannot write '" + path + "': " + std::strerror(errno));
-  std::fwrite(kMagic, 1, sizeof kMagic, f.get());
+  put(f.get(), kMagic);
   put(f.get(), kFormat);
   put(f.get(), std::uint32_t{0});
   for (const Policy& p : policies) {
@@ -76,7 +76,7 @@ Status writePolicyFile(const std::string& path, const std::vector<Policy>& polic
     put(f.get(), p.t_measured_ns);
     put(f.get(), p.t_apply_ns);
     const std::uint8_t kind_pad[4] = {static_cast<std::uint8_t>(p.kind), 0, 0, 0};
-    std::fwrite(kind_pad, 1, 4, f.get());
+    put(f.get(), kind_pad);
     put(f.get(), p.nq);
     put(f.get(), p.nv);
     put(f.get(), p.nu);
@@ -89,7 +89,7 @@ Status writePolicyFile(const std::string& path, const std::vector<Policy>& polic
     putArray(f.get(), p.K);
     const double stats[6] = {p.stats.cost, p.stats.solve_ms, p.stats.derivatives_ms, p.stats.backward_ms,
                              p.stats.linesearch_ms, p.stats.regularization};
-    std::fwrite(stats, sizeof(double), 6, f.get());
+    put(f.get(), stats);
     put(f.get(), p.stats.iterations);
     put(f.get(), std::int32_t{0});
   }
@@ -103,7 +103,7 @@ Expected<std::vector<Policy>> readPolicyFile(const std::string& path) {
   Reader r(f.get(), path);
   char magic[8];
   std::uint32_t format = 0, reserved = 0;
-  if (std::fread(magic, 1, 8, f.get()) != 8 || std::memcmp(magic, kMagic, 8) != 0) {
+  if (!r.get(magic) || std::memcmp(magic, kMagic, sizeof magic) != 0) {
     return makeError(path + ": not a policy file (bad magic)");
   }
   if (!r.get(format) || !r.get(reserved)) return makeError(path + ": truncated header");
@@ -117,7 +117,7 @@ Expected<std::vector<Policy>> readPolicyFile(const std::string& path) {
     if (!r.get(tag)) return r.fail(rec, "truncated");
     if (tag != kTag) return r.fail(rec, "bad record tag");
     if (!r.get(p.schema_version) || !r.get(p.seq) || !r.get(p.t_measured_ns) || !r.get(p.t_apply_ns) ||
-        std::fread(kind_pad, 1, 4, f.get()) != 4 || !r.get(p.nq) || !r.get(p.nv) || !r.get(p.nu) || !r.get(p.n_knots)) {
+        !r.get(kind_pad) || !r.get(p.nq) || !r.get(p.nv) || !r.get(p.nu) || !r.get(p.n_knots)) {
       return r.fail(rec, "truncated header");
     }
     if (kind_pad[0] > 1) return r.fail(rec, "unknown control kind " + std::to_string(kind_pad[0]));
@@ -133,7 +133,7 @@ Expected<std::vector<Policy>> readPolicyFile(const std::string& path) {
     }
     double stats[6];
     std::int32_t pad = 0;
-    if (std::fread(stats, sizeof(double), 6, f.get()) != 6 || !r.get(p.stats.iterations) || !r.get(pad)) {
+    if (!r.get(stats) || !r.get(p.stats.iterations) || !r.get(pad)) {
       return r.fail(rec, "truncated statistics");
     }
     p.stats.cost = stats[0];
