@@ -101,6 +101,10 @@ struct Hrp2Model {
 // serialized: MuJoCo's parser keeps global state).
 Expected<Hrp2Model> loadHrp2(const ModelOptions& options);
 
+// Compiles any MJCF file, guarded and serialized with every other load in
+// the process (the one lock around mj_loadXML).
+Expected<ModelPtr> loadXml(const std::string& path);
+
 // The model folder: options.model_dir, else $HRP2_MODEL_DIR, else the source
 // tree's offboard/model (compile-time path).
 std::string modelDir(const ModelOptions& options);

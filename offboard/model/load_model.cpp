@@ -123,15 +123,7 @@ Status checkOptions(const ModelOptions& o) {
 
 }  // namespace
 
-Expected<Hrp2Model> loadHrp2(const ModelOptions& options) {
-  installMuJoCoHandlers();
-  if (Status st = checkOptions(options); !st) return st.error();
-  const std::string path = scenePath(options);
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    return makeError("model: scene file " + path + " not found (model dir from --model-dir, $HRP2_MODEL_DIR or the build)");
-  }
-
+Expected<ModelPtr> loadXml(const std::string& path) {
   char err[1000] = {};
   char fatal[512] = {};
   LoadCall call{path.c_str(), err, static_cast<int>(sizeof err), nullptr};
@@ -142,7 +134,21 @@ Expected<Hrp2Model> loadHrp2(const ModelOptions& options) {
     }
   }
   if (call.result == nullptr) return makeError("model: cannot load " + path + ": " + err);
-  ModelPtr m(call.result);
+  return ModelPtr(call.result);
+}
+
+Expected<Hrp2Model> loadHrp2(const ModelOptions& options) {
+  installMuJoCoHandlers();
+  if (Status st = checkOptions(options); !st) return st.error();
+  const std::string path = scenePath(options);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    return makeError("model: scene file " + path + " not found (model dir from --model-dir, $HRP2_MODEL_DIR or the build)");
+  }
+
+  auto loaded = loadXml(path);
+  if (!loaded) return loaded.error();
+  ModelPtr m = std::move(loaded.value());
 
   if (Status st = checkJointTable(m.get()); !st) return makeError("model: " + path + ": " + st.error().message);
   auto ids = findIds(m.get(), options.scene);

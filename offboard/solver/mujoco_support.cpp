@@ -3,36 +3,11 @@
 
 #include <unistd.h>
 
-#include <mutex>
-
 namespace hrp2::mj {
-namespace {
-std::mutex g_load_mutex;  // mj_loadXML is not reentrant
-}  // namespace
 
 Expected<ModelPtr> loadModel(const std::string& path) {
   installHandlers();
-  char err[1024] = {0};
-  mjModel* m = nullptr;
-  struct Args {
-    const char* path;
-    char* err;
-    mjModel** out;
-  } args{path.c_str(), err, &m};
-  char guard_err[512] = {0};
-  bool ok = false;
-  {
-    std::lock_guard lock(g_load_mutex);
-    ok = model::guarded(
-        [](void* p) {
-          auto* a = static_cast<Args*>(p);
-          *a->out = mj_loadXML(a->path, nullptr, a->err, 1024);
-        },
-        &args, guard_err, sizeof(guard_err));
-  }
-  if (!ok) return makeError("model " + path + ": MuJoCo error: " + guard_err);
-  if (m == nullptr) return makeError("model " + path + ": " + (err[0] != 0 ? err : "cannot load"));
-  return ModelPtr(m);
+  return model::loadXml(path);  // the model library's lock: one for every mj_loadXML
 }
 
 Expected<ModelPtr> loadModelFromString(const std::string& xml) {
