@@ -87,6 +87,13 @@ IoStatus Backend::write(const JointCommand& cmd) noexcept {
   return state() == Lifecycle::kError ? IoStatus::kFault : st;
 }
 
+int firstNonFiniteTarget(const JointCommand& cmd) noexcept {
+  for (int j = 0; j < kNumJoints; ++j) {
+    if (!std::isfinite(cmd.q[static_cast<std::size_t>(j)])) return j;
+  }
+  return -1;
+}
+
 void Backend::raiseFault(FaultCause cause, int joint, std::uint32_t code, const char* detail) noexcept {
   bool expected = false;
   if (faulted_.compare_exchange_strong(expected, true, std::memory_order_acq_rel)) {

@@ -123,6 +123,10 @@ class Backend {
   std::atomic<std::uint64_t> refused_{0};
 };
 
+// The first joint whose position target is NaN or infinite, or -1: every
+// backend refuses such a command whole (kLimit, naming the joint).
+int firstNonFiniteTarget(const JointCommand& cmd) noexcept;
+
 // Encoder helpers shared by backends: counts <-> radians per joint.
 std::int32_t radToCounts(int joint, double rad) noexcept;
 double countsToRad(int joint, std::int32_t counts) noexcept;

@@ -42,14 +42,11 @@ class ModelBackend final : public Backend {
   }
 
   IoStatus doWrite(const JointCommand& cmd) noexcept override {
-    for (int i = 0; i < kNumJoints; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      if (!std::isfinite(cmd.q[k])) {
-        raiseFault(FaultCause::kLimit, i, 0, "non-finite position target");
-        return IoStatus::kFault;
-      }
-      target_[k] = cmd.q[k];
+    if (const int bad = firstNonFiniteTarget(cmd); bad >= 0) {
+      raiseFault(FaultCause::kLimit, bad, 0, "non-finite position target");
+      return IoStatus::kFault;
     }
+    target_ = cmd.q;
     return IoStatus::kOk;
   }
 

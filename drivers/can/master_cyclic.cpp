@@ -338,10 +338,7 @@ hal::IoStatus Cia402Master::doRead(hal::SensorFrame& out) noexcept {
 hal::IoStatus Cia402Master::doWrite(const hal::JointCommand& cmd) noexcept {
   if (!enterIo()) return hal::IoStatus::kNotActive;
   const auto& J = hal::joints();
-  int bad = -1;
-  for (int j = 0; j < hal::kNumJoints && bad < 0; ++j) {
-    if (!std::isfinite(cmd.q[static_cast<std::size_t>(j)])) bad = j;
-  }
+  const int bad = hal::firstNonFiniteTarget(cmd);
   if (bad >= 0) {
     // Keep every previous target: the drives hold them; the runtime sees the fault.
     Text t;

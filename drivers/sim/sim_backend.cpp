@@ -102,11 +102,9 @@ hal::IoStatus SimBackend::doRead(hal::SensorFrame& out) noexcept {
 }
 
 hal::IoStatus SimBackend::doWrite(const hal::JointCommand& cmd) noexcept {
-  for (int i = 0; i < hal::kNumJoints; ++i) {
-    if (!std::isfinite(cmd.q[static_cast<std::size_t>(i)])) {
-      raiseFault(hal::FaultCause::kLimit, i, 0, "non-finite position target");
-      return hal::IoStatus::kFault;
-    }
+  if (const int bad = hal::firstNonFiniteTarget(cmd); bad >= 0) {
+    raiseFault(hal::FaultCause::kLimit, bad, 0, "non-finite position target");
+    return hal::IoStatus::kFault;
   }
   const std::int64_t now = ctx_.clock->nowNs();
   if (lockstep_) {

@@ -1,7 +1,6 @@
 // drivers/simlink/shm_backend.cpp — hrp2-rt's end of the link to hrp2-sim.
 #include "drivers/simlink/shm_backend.h"
 
-#include <cmath>
 #include <cstdio>
 
 #include "rt/clock.h"
@@ -84,11 +83,9 @@ hal::IoStatus ShmBackend::doRead(hal::SensorFrame& out) noexcept {
 }
 
 hal::IoStatus ShmBackend::doWrite(const hal::JointCommand& cmd) noexcept {
-  for (int i = 0; i < hal::kNumJoints; ++i) {
-    if (!std::isfinite(cmd.q[static_cast<std::size_t>(i)])) {
-      raiseFault(hal::FaultCause::kLimit, i, 0, "non-finite position target");
-      return hal::IoStatus::kFault;
-    }
+  if (const int bad = hal::firstNonFiniteTarget(cmd); bad >= 0) {
+    raiseFault(hal::FaultCause::kLimit, bad, 0, "non-finite position target");
+    return hal::IoStatus::kFault;
   }
   region_->layout().exchange.publishCommand(cmd, ctx_.clock->nowNs());
   return hal::IoStatus::kOk;
