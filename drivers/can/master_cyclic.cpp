@@ -319,7 +319,7 @@ hal::IoStatus Cia402Master::doRead(hal::SensorFrame& out) noexcept {
     const DriveIo& d = drive_[k];
     out.joints.counts[k] = d.position;
     out.joints.q[k] = hal::countsToRad(j, d.position);
-    out.joints.qd[k] = static_cast<double>(d.velocity) / hal::joints()[k].counts_per_rad;
+    out.joints.qd[k] = hal::countsToRad(j, d.velocity);  // counts/s -> rad/s
   }
   out.base = hal::BaseState{};  // no IMU on these buses
   const hal::Lifecycle s = state();

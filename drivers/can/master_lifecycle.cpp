@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <cmath>
 #include <thread>
 
 #include "drivers/can/cia402_master.h"
@@ -212,7 +211,7 @@ Status Cia402Master::configureDrives() {
   if (opt_.following_window_rad > 0) {
     const double w = opt_.following_window_rad;
     items.push_back({"following error window", kFollowingErrorWindow, 0, 4, [w](int j, std::uint8_t) {
-                       return static_cast<std::uint32_t>(std::lround(w * hal::joints()[static_cast<std::size_t>(j)].counts_per_rad));
+                       return static_cast<std::uint32_t>(hal::radToCounts(j, w));
                      }});
   }
   auto addPdo = [&](bool rx, int num, canid_t base, const std::uint32_t* map, std::size_t n) {

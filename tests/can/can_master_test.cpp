@@ -54,7 +54,7 @@ TEST(CanMaster, ConfigureLeavesEveryDriveConfiguredForCspAndSwitchedOn) {
     EXPECT_EQ(static_cast<std::int32_t>(object(d, cia402::kSoftwareLimits, 2)),
               hal::radToCounts(j, J[static_cast<std::size_t>(j)].upper_rad));
     EXPECT_EQ(object(d, cia402::kFollowingErrorWindow, 0),  // 0.5 rad, not the drive's default
-              static_cast<std::uint32_t>(std::lround(0.5 * J[static_cast<std::size_t>(j)].counts_per_rad)));
+              static_cast<std::uint32_t>(hal::radToCounts(j, 0.5)));
     // RPDO1, TPDO1, TPDO2 as pdo_mapping.h says; the rest disabled.
     EXPECT_EQ(object(d, cia402::kRpdoComm, 1), 0x200 + n);
     EXPECT_EQ(object(d, cia402::kRpdoComm, 2), 1u);

@@ -1,7 +1,6 @@
 // drivers/can/vdrives/external_plant.cpp — virtual drives on a simulated robot.
 #include "drivers/can/vdrives/external_plant.h"
 
-#include <cmath>
 #include <cstdio>
 
 #include "drivers/simlink/shm_backend.h"
@@ -55,8 +54,7 @@ void ExternalPlant::sense() noexcept {
   for (VirtualBus* b : buses_) {
     for (VirtualDrive& d : b->drives()) {
       const auto j = static_cast<std::size_t>(d.joint());
-      const double v = frame_.joints.qd[j] * hal::joints()[j].counts_per_rad;
-      d.setMeasured(frame_.joints.counts[j], static_cast<std::int32_t>(std::lround(v)));
+      d.setMeasured(frame_.joints.counts[j], hal::radToCounts(d.joint(), frame_.joints.qd[j]));  // rad/s -> counts/s
     }
   }
 }
