@@ -22,7 +22,7 @@
 namespace hrp2::simlink {
 
 inline constexpr std::uint64_t kRegionMagic = 0x4852'5032'5349'4d31ull;  // "HRP2SIM1"
-inline constexpr std::uint32_t kRegionVersion = 2;
+inline constexpr std::uint32_t kRegionVersion = 3;
 inline constexpr const char* kDefaultRegionName = "/hrp2-sim";
 
 struct RegionLayout {
@@ -35,7 +35,6 @@ struct RegionLayout {
   std::atomic<std::int32_t> base_reader_pid{0};  // the reader of exchange.latestBase()
   std::atomic<std::uint32_t> reset_requests{0};  // client increments
   std::atomic<std::uint32_t> resets_done{0};     // server acknowledges
-  std::atomic<std::int64_t> physics_period_ns{0};
   std::atomic<std::uint64_t> physics_overruns{0};
   PlantExchange exchange;
 };

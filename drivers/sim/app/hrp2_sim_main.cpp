@@ -67,7 +67,6 @@ int main(int argc, char** argv) {
   const hal::BackendContext ctx{&clock, static_cast<std::int64_t>(period_ms * 1e6)};
   auto backend = std::make_unique<sim::SimBackend>(cfg.value(), ctx, layout.exchange);
   if (Status st = backend->configure(); !st) return fail(3, st.error().message);
-  layout.physics_period_ns.store(static_cast<std::int64_t>(1e9 / cfg->rate_hz), std::memory_order_relaxed);
   layout.ready.store(1, std::memory_order_release);
   std::fprintf(stderr, "hrp2-sim: plant running at %.0f Hz on the wall clock; waiting for hrp2-rt --hal=shm:name=%s\n",
                cfg->rate_hz, shm_name.c_str());
