@@ -29,16 +29,4 @@ inline Expected<std::unique_ptr<DdsRobotLink>> makeDdsRobotLink(const DdsOptions
 // Solver side: StateSource, PolicySink and TargetSource in one object.
 inline Expected<std::unique_ptr<DdsSolverLink>> makeDdsSolverLink(const DdsOptions& o) { return DdsSolverLink::create(o); }
 
-// Single-seam conveniences (each makes its own participant).
-inline Expected<std::unique_ptr<policy::PolicySource>> makeDdsPolicySource(const DdsOptions& o) {
-  auto l = DdsRobotLink::create(o);
-  if (!l) return l.error();
-  return std::unique_ptr<policy::PolicySource>(std::move(*l));
-}
-inline Expected<std::unique_ptr<policy::PolicySink>> makeDdsPolicySink(const DdsOptions& o) {
-  auto l = DdsSolverLink::create(o);
-  if (!l) return l.error();
-  return std::unique_ptr<policy::PolicySink>(std::move(*l));
-}
-
 }  // namespace hrp2::dds

@@ -115,9 +115,4 @@ GroundTruthSummary GroundTruthLog::summary() const {
   return summary_;
 }
 
-void GroundTruthLog::resetSummary() {
-  std::lock_guard<std::mutex> lock(mutex_);
-  summary_ = GroundTruthSummary{};
-}
-
 }  // namespace hrp2::sim

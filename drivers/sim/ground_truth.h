@@ -75,7 +75,6 @@ class GroundTruthLog {
   // Waits until everything pushed so far is processed (non-RT).
   void flush();
   GroundTruthSummary summary() const;
-  void resetSummary();
 
  private:
   void run();

@@ -32,10 +32,7 @@ class BackwardPass {
   const double* k(int t) const noexcept { return k_.data() + static_cast<std::ptrdiff_t>(t) * nu_; }
   const double* K(int t) const noexcept { return K_.data() + static_cast<std::ptrdiff_t>(t) * nu_ * ndx_; }
   double* kMutable(int t) noexcept { return k_.data() + static_cast<std::ptrdiff_t>(t) * nu_; }
-  double* KMutable(int t) noexcept { return K_.data() + static_cast<std::ptrdiff_t>(t) * nu_ * ndx_; }
   // Expected cost change of a step α: α dV1 + α² dV2 (negative = decrease).
-  double dV1() const noexcept { return dV_[0]; }
-  double dV2() const noexcept { return dV_[1]; }
   double expectedChange(double alpha) const noexcept { return alpha * dV_[0] + alpha * alpha * dV_[1]; }
   int failedKnot() const noexcept { return failed_knot_; }
   int clampedControls() const noexcept { return clamped_total_; }  // summed over knots, last run

@@ -34,7 +34,6 @@ Expected<ModelPtr> loadModel(const std::string& path);
 Expected<ModelPtr> loadModelFromString(const std::string& xml);
 inline Expected<DataPtr> makeData(const mjModel* m) { return model::makeData(m); }
 
-inline std::uint64_t warningCount() noexcept { return model::warningCount(); }
 
 // A MuJoCo error message, fixed size (no allocation on the error path).
 struct ErrorText {
