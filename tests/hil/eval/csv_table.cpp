@@ -50,13 +50,6 @@ Expected<CsvTable> CsvTable::read(const std::string& path) {
   return t;
 }
 
-bool CsvTable::has(const std::string& name) const {
-  for (const auto& h : header_) {
-    if (h == name) return true;
-  }
-  return false;
-}
-
 Expected<int> CsvTable::column(const std::string& name) const {
   for (std::size_t i = 0; i < header_.size(); ++i) {
     if (header_[i] == name) return static_cast<int>(i);

@@ -18,7 +18,6 @@ class CsvTable {
   static Expected<CsvTable> read(const std::string& path);
   // Index of `name`, or an error naming the file and the column.
   Expected<int> column(const std::string& name) const;
-  bool has(const std::string& name) const;
   double at(std::size_t row, int col) const { return values_[row][static_cast<std::size_t>(col)]; }
   const std::string& text(std::size_t row, int col) const { return texts_[row][static_cast<std::size_t>(col)]; }
   std::size_t rows() const { return values_.size(); }

@@ -110,10 +110,6 @@ Expected<Metrics> evaluate(const RunLogs& logs, const EvalOptions& opt) {
   // origin it used last.
   const double origin = mpc.at(mpc.rows() - 1, *c_meas) - mpc.at(mpc.rows() - 1, *c_task);
 
-  struct Col {
-    const char* name;
-    int idx = -1;
-  };
   std::vector<std::string> need = {"stamp_ns", "base_z", "rhand_x", "rhand_y", "rhand_z", "lhand_x", "lhand_y", "lhand_z",
                                    "rfoot_x", "rfoot_y", "rfoot_z", "lfoot_x", "lfoot_y", "lfoot_z", "com_x", "com_y",
                                    "com_z", "fell", "self_penetration_m", "rhand_contact_n", "lhand_contact_n"};
@@ -167,7 +163,8 @@ Expected<Metrics> evaluate(const RunLogs& logs, const EvalOptions& opt) {
   }
 
   // Contact forces over the last second.
-  for (const auto& [name, need_n] : opt.contact_min_n) {
+  for (const auto& entry : opt.contact_min_n) {
+    const std::string& name = entry.first;
     const std::string col = name == "left_hand" ? "lhand_contact_n" : "rhand_contact_n";
     double sum = 0;
     int n = 0;
@@ -178,7 +175,6 @@ Expected<Metrics> evaluate(const RunLogs& logs, const EvalOptions& opt) {
       }
     }
     m.contact_n[name] = n > 0 ? sum / n : 0.0;
-    (void)need_n;
   }
 
   // Targets: static holds and moving segments, per hand.
@@ -190,7 +186,6 @@ Expected<Metrics> evaluate(const RunLogs& logs, const EvalOptions& opt) {
     for (std::size_t i = 0; i < pts.size(); ++i) {
       const double t_end = i + 1 < pts.size() ? pts[i + 1].t : t.back();
       const bool moving_next = i + 1 < pts.size() && pts[i + 1].t - pts[i].t < opt.move_gap_s;
-      const bool moving_prev = i > 0 && pts[i].t - pts[i - 1].t < opt.move_gap_s;
       if (!moving_next && t_end - pts[i].t >= opt.min_hold_s) {
         HoldError h;
         h.name = name;
@@ -213,7 +208,6 @@ Expected<Metrics> evaluate(const RunLogs& logs, const EvalOptions& opt) {
         if (h.judged) m.hand_error_cm = std::max(m.hand_error_cm, h.error_cm);
         m.holds.push_back(h);
       }
-      (void)moving_prev;
     }
     // Moving segments: maximal runs of points closer than move_gap.
     std::size_t i = 0;
