@@ -13,6 +13,8 @@
 # usage: main_job.sh BUILD_DIR OUT_DIR SECONDS
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
+# shellcheck source=tests/hil/targets.sh
+. "$here/targets.sh"  # circle, target_args
 build=$1; out=$2; seconds=${3:-20}
 domain=$(( 220 + $$ % 10 ))
 link="dds:domain=$domain"
@@ -21,16 +23,9 @@ hold_end=4; circle_end=$(awk -v s="$seconds" 'BEGIN { printf "%.1f", s - 4 }')
 {
   echo "t,name,x,y,z"
   echo "0,right_hand,0.300,-0.300,0.800"
-  awk -v t0="$hold_end" -v t1="$circle_end" 'BEGIN {
-    pi = atan2(0, -1); w = 2 * pi / 8.0
-    for (t = t0; t <= t1 + 1e-9; t += 0.1) {
-      a = w * (t - t0)
-      printf "%.2f,right_hand,%.4f,%.4f,%.4f\n", t, 0.30, -0.25 - 0.05 * cos(a), 0.85 + 0.05 * sin(a)
-    }
-  }'
+  circle right_hand "$hold_end" "$circle_end" 0.30 -0.25 0.85 0.05 0.1 8
 } > "$out/targets.csv"
-targets=()
-while IFS=, read -r t n x y z; do targets+=("--target" "$t:$n=$x,$y,$z"); done < <(tail -n +2 "$out/targets.csv")
+target_args "$out/targets.csv" targets
 
 cores=$(nproc)
 echo "make run: whole-body reaching with balance, ${seconds} s on the wall clock, ${cores} cores."

@@ -42,16 +42,8 @@ case "$mode" in lockstep|wallclock) ;; *) echo "run_scenario.sh: mode must be lo
 case "$robot" in sim) ;; shm|can) [ "$mode" = wallclock ] || { echo "run_scenario.sh: --robot $robot runs on the wall clock only" >&2; exit 2; } ;;
   *) echo "run_scenario.sh: --robot must be sim, shm or can" >&2; exit 2 ;; esac
 
-# circle NAME T0 T1 CX CY CZ R STEP: points on a circle in the y-z plane.
-circle() {
-  awk -v n="$1" -v t0="$2" -v t1="$3" -v cx="$4" -v cy="$5" -v cz="$6" -v r="$7" -v dt="$8" 'BEGIN {
-    pi = atan2(0, -1); w = 2 * pi / 6.0
-    for (t = t0; t <= t1 + 1e-9; t += dt) {
-      a = w * (t - t0)
-      printf "%.2f,%s,%.4f,%.4f,%.4f\n", t, n, cx, cy - r * cos(a), cz + r * sin(a)
-    }
-  }'
-}
+# shellcheck source=tests/hil/targets.sh
+. "$here/targets.sh"  # circle, target_args
 MPC_ARGS=""; WALL_MPC_ARGS=""; EVAL_ARGS=""
 # shellcheck source=/dev/null
 . "$here/scenarios/$name.sh"
@@ -64,7 +56,7 @@ mkdir -p "$out"
 { echo "t,name,x,y,z"; targets; } > "$out/targets.csv"
 mpc_targets=()
 if [ "$MPC_TARGETS" = 1 ]; then
-  while IFS=, read -r t n x y z; do mpc_targets+=("--target" "$t:$n=$x,$y,$z"); done < <(tail -n +2 "$out/targets.csv")
+  target_args "$out/targets.csv" mpc_targets
 fi
 
 if [ "$mode" = lockstep ]; then
