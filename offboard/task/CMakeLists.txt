@@ -3,6 +3,7 @@ include(${PROJECT_SOURCE_DIR}/offboard/solver/SolverArch.cmake)
 find_package(yaml-cpp REQUIRED)
 add_library(hrp2_task
   task_parser.cpp
+  yaml_reader.cpp
   task_builder.cpp
   task.cpp
   planning_model.cpp

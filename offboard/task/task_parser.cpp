@@ -1,9 +1,9 @@
 // offboard/task/task_parser.cpp — YAML to TaskSpec, with file:line errors.
 //
 // Every node is checked for its type before it is read, and every mapping
-// for unknown keys, so a typo is reported as what it is instead of being
-// silently ignored. yaml-cpp's own exceptions (syntax errors) are caught at
-// the top and turned into the same one-line form.
+// for unknown keys (yaml_reader.h), so a typo is reported as what it is
+// instead of being silently ignored. yaml-cpp's own exceptions (syntax
+// errors) are caught at the top and turned into the same one-line form.
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -13,19 +13,10 @@
 #include <sstream>
 
 #include "offboard/task/task_spec.h"
+#include "offboard/task/yaml_reader.h"
 #include "rt/core/input_file.h"
 
 namespace hrp2::task {
-
-Error SourceRef::error(const std::string& field, const std::string& what) const {
-  std::string s = file;
-  if (line > 0) s += ":" + std::to_string(line);
-  s += ": ";
-  // A bare path is quoted as a field; a context that already quotes its
-  // object ("term 'hand', field 'weight'") is printed as it is.
-  if (!field.empty()) s += (field.find('\'') == std::string::npos ? "field '" + field + "'" : field) + ": ";
-  return makeError(s + what);
-}
 
 SourceRef TermSpec::at(const std::string& field) const {
   SourceRef r = where;
@@ -38,120 +29,7 @@ namespace {
 
 constexpr std::uintmax_t kMaxTaskFileBytes = 1 << 20;
 
-class Reader {
- public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  SourceRef ref(const YAML::Node& n) const { return {file_, n.Mark().line >= 0 ? n.Mark().line + 1 : 0}; }
-  Error err(const YAML::Node& n, const std::string& field, const std::string& what) const {
-    return ref(n).error(field, what);
-  }
-
-  Status requireMap(const YAML::Node& n, const std::string& field) const {
-    if (!n.IsMap()) return err(n, field, "expected a mapping");
-    return {};
-  }
-  Status checkKeys(const YAML::Node& n, const std::string& field, const std::set<std::string>& allowed) const {
-    for (const auto& kv : n) {
-      const std::string key = kv.first.Scalar();
-      if (!allowed.count(key)) {
-        std::string list;
-        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        return err(kv.first, field.empty() ? key : field + "." + key, "unknown field (expected one of: " + list + ")");
-      }
-    }
-    return {};
-  }
-  Status number(const YAML::Node& n, const std::string& field, double& out) const {
-    if (!n.IsScalar()) return err(n, field, "expected a number");
-    try {
-      out = n.as<double>();
-    } catch (const YAML::Exception&) {
-      return err(n, field, "expected a number, got '" + n.Scalar() + "'");
-    }
-    // yaml-cpp reads .nan, .inf and out-of-range literals as doubles: a task takes finite numbers only.
-    if (!std::isfinite(out)) return err(n, field, "expected a finite number, got '" + n.Scalar() + "'");
-    return {};
-  }
-  Status positive(const YAML::Node& n, const std::string& field, double& out) const {
-    if (Status s = number(n, field, out); !s) return s;
-    if (!(out > 0)) return err(n, field, "must be positive, got " + n.Scalar());
-    return {};
-  }
-  Status nonNegative(const YAML::Node& n, const std::string& field, double& out) const {
-    if (Status s = number(n, field, out); !s) return s;
-    if (!(out >= 0)) return err(n, field, "must not be negative, got " + n.Scalar());
-    return {};
-  }
-  Status integer(const YAML::Node& n, const std::string& field, int& out) const {
-    if (!n.IsScalar()) return err(n, field, "expected an integer");
-    try {
-      out = n.as<int>();
-    } catch (const YAML::Exception&) {
-      return err(n, field, "expected an integer, got '" + n.Scalar() + "'");
-    }
-    return {};
-  }
-  Status string(const YAML::Node& n, const std::string& field, std::string& out) const {
-    if (!n.IsScalar() || n.Scalar().empty()) return err(n, field, "expected a non-empty string");
-    out = n.Scalar();
-    return {};
-  }
-  Status oneOf(const YAML::Node& n, const std::string& field, const std::set<std::string>& values,
-               std::string& out) const {
-    if (Status s = string(n, field, out); !s) return s;
-    if (!values.count(out)) {
-      std::string list;
-      for (const auto& v : values) list += (list.empty() ? "" : ", ") + v;
-      return err(n, field, "'" + out + "' is not one of: " + list);
-    }
-    return {};
-  }
-  // One of `values`, turned into an enum by `parse` (which knows them all).
-  template <class Enum, class Parse>
-  Status oneOf(const YAML::Node& n, const std::string& field, const std::set<std::string>& values, Parse parse,
-               Enum& out) const {
-    std::string text;
-    if (Status s = oneOf(n, field, values, text); !s) return s;
-    auto e = parse(text);
-    if (!e) return err(n, field, "'" + text + "' is not a known value");
-    out = *e;
-    return {};
-  }
-  Status strings(const YAML::Node& n, const std::string& field, std::vector<std::string>& out) const {
-    if (!n.IsSequence()) return err(n, field, "expected a list of names");
-    out.clear();
-    for (const auto& e : n) {
-      std::string s;
-      if (Status st = string(e, field, s); !st) return st;
-      out.push_back(s);
-    }
-    return {};
-  }
-  Status numbers(const YAML::Node& n, const std::string& field, std::vector<double>& out) const {
-    if (!n.IsSequence()) return err(n, field, "expected a list of numbers");
-    out.clear();
-    for (const auto& e : n) {
-      double v = 0;
-      if (Status st = number(e, field, v); !st) return st;
-      out.push_back(v);
-    }
-    return {};
-  }
-  Status point(const YAML::Node& n, const std::string& field, std::array<double, 3>& out) const {
-    std::vector<double> v;
-    if (Status st = numbers(n, field, v); !st) return err(n, field, "expected [x, y, z] in metres");
-    if (v.size() != 3) return err(n, field, "expected [x, y, z] (3 numbers), got " + std::to_string(v.size()));
-    out = {v[0], v[1], v[2]};
-    return {};
-  }
-  const std::string& file() const { return file_; }
-
- private:
-  std::string file_;
-};
-
-Status parseModel(const Reader& r, const YAML::Node& n, ModelSpec& m) {
+Status parseModel(const YamlReader& r, const YAML::Node& n, ModelSpec& m) {
   m.where = r.ref(n);
   if (Status s = r.requireMap(n, "model"); !s) return s;
   if (Status s = r.checkKeys(n, "model", {"scene", "actuation", "integrator", "solver_iterations", "contact_timeconst",
@@ -191,7 +69,7 @@ Status parseModel(const Reader& r, const YAML::Node& n, ModelSpec& m) {
   return {};
 }
 
-Status parseControls(const Reader& r, const YAML::Node& n, ControlsSpec& c) {
+Status parseControls(const YamlReader& r, const YAML::Node& n, ControlsSpec& c) {
   c.where = r.ref(n);
   if (n.IsScalar()) {
     if (n.Scalar() != "all") return r.err(n, "controls", "expected 'all', a list of joint names, or {exclude: [...]}");
@@ -212,7 +90,7 @@ Status parseControls(const Reader& r, const YAML::Node& n, ControlsSpec& c) {
 const std::set<std::string> kTermTypes = {"site_position", "site_placement", "capture_point", "upright",
                                           "joint_velocity", "posture", "control"};
 
-Status parseTerm(const Reader& r, const YAML::Node& n, TermSpec& t, int index) {
+Status parseTerm(const YamlReader& r, const YAML::Node& n, TermSpec& t, int index) {
   const std::string f = "terms[" + std::to_string(index) + "]";
   t.where = r.ref(n);
   if (Status s = r.requireMap(n, f); !s) return s;
@@ -306,7 +184,7 @@ Status parseTerm(const Reader& r, const YAML::Node& n, TermSpec& t, int index) {
   return {};
 }
 
-Status parsePhase(const Reader& r, const YAML::Node& n, PhaseSpec& p, int index) {
+Status parsePhase(const YamlReader& r, const YAML::Node& n, PhaseSpec& p, int index) {
   const std::string f = "phases[" + std::to_string(index) + "]";
   p.where = r.ref(n);
   if (Status s = r.requireMap(n, f); !s) return s;
@@ -350,7 +228,7 @@ Status parsePhase(const Reader& r, const YAML::Node& n, PhaseSpec& p, int index)
   return {};
 }
 
-Expected<TaskSpec> parseRoot(const Reader& r, const YAML::Node& root) {
+Expected<TaskSpec> parseRoot(const YamlReader& r, const YAML::Node& root) {
   TaskSpec t;
   t.file = r.file();
   if (!root.IsMap()) return r.err(root, "", "a task file is a mapping (task, model, horizon, terms, phases)");
@@ -385,9 +263,7 @@ Expected<TaskSpec> parseRoot(const Reader& r, const YAML::Node& root) {
     if (Status s = r.nonNegative(root["terminal_scale"], "terminal_scale", t.terminal_scale); !s) return s.error();
   }
   if (const auto la = root["phase_lookahead"]) {
-    if (!la.IsScalar() || (la.Scalar() != "true" && la.Scalar() != "false"))
-      return r.err(la, "phase_lookahead", "expected true or false");
-    t.phase_lookahead = la.Scalar() == "true";
+    if (Status s = r.boolean(la, "phase_lookahead", t.phase_lookahead); !s) return s.error();
   }
   if (root["target_speed"]) {
     if (Status s = r.nonNegative(root["target_speed"], "target_speed", t.target_speed); !s) return s.error();
@@ -423,7 +299,7 @@ Expected<TaskSpec> parseRoot(const Reader& r, const YAML::Node& root) {
 }  // namespace
 
 Expected<TaskSpec> parseTaskText(const std::string& yaml, const std::string& source) {
-  const Reader r(source);
+  const YamlReader r(source);
   if (yaml.size() > kMaxTaskFileBytes) {
     return makeError(source + ": " + std::to_string(yaml.size()) + " bytes: a task file is at most " +
                      std::to_string(kMaxTaskFileBytes));

@@ -20,16 +20,10 @@
 
 #include "offboard/cost/norm.h"
 #include "offboard/model/model_variant.h"
+#include "offboard/task/source_ref.h"
 #include "rt/core/error.h"
 
 namespace hrp2::task {
-
-struct SourceRef {
-  std::string file;
-  int line = 0;  // 1-based; 0 when unknown
-  // "file:line: field 'f': what"
-  Error error(const std::string& field, const std::string& what) const;
-};
 
 struct ModelSpec {
   model::Scene scene = model::Scene::kFlat;              // flat | table

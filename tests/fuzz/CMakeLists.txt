@@ -66,6 +66,7 @@ if(TARGET hrp2_task)
 elseif(HRP2_FUZZ)
   find_package(yaml-cpp REQUIRED)
   add_library(hrp2_fuzz_task_parser STATIC ${PROJECT_SOURCE_DIR}/offboard/task/task_parser.cpp
+              ${PROJECT_SOURCE_DIR}/offboard/task/yaml_reader.cpp
               ${PROJECT_SOURCE_DIR}/offboard/model/model_variant.cpp)
   target_include_directories(hrp2_fuzz_task_parser PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(hrp2_fuzz_task_parser PUBLIC hrp2_rtcore PRIVATE yaml-cpp)
