@@ -1,6 +1,6 @@
 # tests/: one folder per concern. Folders whose code needs MuJoCo are listed
 # in HRP2_OFFBOARD_TEST_DIRS and skipped in the onboard (cross) build.
-set(HRP2_OFFBOARD_TEST_DIRS sim model solver mpc sysid hil pictures csv view)
+set(HRP2_OFFBOARD_TEST_DIRS sim model solver mpc sysid hil judge launch pictures csv view)
 file(GLOB _subdirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 list(SORT _subdirs)
 foreach(_d IN LISTS _subdirs)

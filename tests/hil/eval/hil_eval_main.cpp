@@ -1,4 +1,4 @@
-// tests/hil/eval/hil_eval_main.cpp — hrp2-hil-eval, the verdict on a run.
+// offboard/judge/hil_eval_main.cpp — hrp2-hil-eval, the verdict on a run.
 //
 // Reads a run's logs (simulator ground truth, solver cycles, runtime ticks,
 // the runtime's RTSUMMARY line and the target schedule), prints what the
@@ -11,7 +11,7 @@
 // and for a run through a solver outage (--outage-after) `RESULT recovery
 // ...` (--pause-ms) or `RESULT fallback ...` (--fallback-scenario).
 // and, with the runtime's log, after it, how far its onboard base estimate
-// was from the truth (tests/hil/eval/estimator_metrics.h):
+// was from the truth (offboard/judge/estimator_metrics.h):
 //   RESULT estimator scenario=.. mode=.. pos_drift_cm=.. vel_rms_cm_s=.. tilt_rms_deg=.. yaw_drift_deg=..
 // Exit 0 when every criterion holds,
 // 1 when one fails, 2 on unusable input.
@@ -19,14 +19,10 @@
 
 #include <cstdio>
 #include <fstream>
-#include <optional>
 #include <regex>
 #include <string>
 
-#include "tests/hil/eval/estimator_metrics.h"
-#include "tests/hil/eval/hil_metrics.h"
-#include "tests/hil/eval/outage_metrics.h"
-#include "tests/hil/eval/switch_jumps.h"
+#include "offboard/judge/verdict.h"
 
 namespace {
 
@@ -49,7 +45,7 @@ long readOverruns(const std::string& path, std::string* err) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  using namespace hrp2::hil;
+  using namespace hrp2::judge;
   CLI::App app{"hrp2-hil-eval: judge a hardware-in-the-loop run from its logs"};
   std::string gt_path, mpc_path, rt_path, summary_path, targets_path, name = "run", mode = "lockstep", kind = "scenario";
   std::string jumps_joints;
@@ -146,145 +142,54 @@ int main(int argc, char** argv) {
     overruns = readOverruns(summary_path, &err);
     if (overruns < 0) return fail_input(hrp2::makeError(err));
   }
-  auto m = evaluate(logs, opt);
-  if (!m) return fail_input(m.error());
-  std::optional<SwitchJumps> jumps;
+  JudgeOptions jo;
+  jo.name = name;
+  jo.mode = mode;
+  for (const auto& t : tags) {
+    const auto eq = t.find('=');
+    jo.tags.emplace_back(t.substr(0, eq), t.substr(eq + 1));
+  }
+  jo.run_line = kind == "run";
+  jo.report_only = report_only;
+  jo.eval = opt;
+  Criteria& c = jo.criteria;
+  c.max_hand_error_cm = max_hand;
+  c.max_tracking_rms_cm = max_track;
+  c.max_foot_slip_cm = max_slip;
+  c.max_penetration_mm = max_pen;
+  c.min_base_z = min_base_z;
+  c.zero_overruns = zero_overruns;
+  c.contact_min_n = opt.contact_min_n;
   if (!jumps_joints.empty()) {
     auto range = parseJointRange(jumps_joints);
     if (!range) return fail_input(range.error());
-    if (logs.rt == nullptr) return fail_input(hrp2::makeError("--switch-jumps needs --rt"));
-    auto j = switchJumps(*logs.rt, *range, jumps_skip_s);
-    if (!j) return fail_input(j.error());
-    jumps = *j;
+    jo.switch_jumps = *range;
+    jo.switch_jumps_skip_s = jumps_skip_s;
   }
-
-  std::printf("%s (%s), %.1f s of task time\n", name.c_str(), mode.c_str(), m->run_s);
-  for (const auto& h : m->holds) {
-    std::printf("  hold %-10s %5.2f..%5.2f s: hand error %.2f cm%s\n", h.name.c_str(), h.t_begin, h.t_end, h.error_cm,
-                h.judged ? "" : " (unreachable by design: not judged)");
-  }
-  if (m->tracked_moving) std::printf("  moving target: tracking error RMS %.2f cm\n", m->tracking_rms_cm);
-  std::printf("  base min height %.3f m, feet slip %.2f cm, self-penetration %.2f mm, capture-point margin %.1f cm\n",
-              m->min_base_z, m->foot_slip_cm, m->penetration_mm, m->balance_margin_cm);
-  for (const auto& [hand, f] : m->contact_n) std::printf("  %s contact force (last 1 s) %.1f N\n", hand.c_str(), f);
-  std::printf("  policy switches %d, lag p50 %.1f ms p99 %.1f ms max %.1f ms, RT overruns %ld\n", m->policy_switches,
-              m->lag_p50_ms, m->lag_p99_ms, m->lag_max_ms, overruns);
-
-  if (jumps) {
-    std::printf("  joints %s at policy switches: %d switches, mean |du| %.3f mrad (max %.3f), other ticks %.3f (p99 %.3f)\n",
-                jumps_joints.c_str(), jumps->switches, jumps->switch_mean_mrad, jumps->switch_max_mrad,
-                jumps->other_mean_mrad, jumps->other_p99_mrad);
-  }
-
-  int failed = 0;
-  auto check = [&](bool ok, const std::string& what) {
-    if (!ok) {
-      std::printf("  FAIL: %s\n", what.c_str());
-      ++failed;
-    }
-  };
-  const bool fell = m->fell || m->min_base_z < min_base_z;
-  const bool solver_lost = !fallback_scenario.empty();
-  // Once the fallback has the robot, the task is over: only falls and the like are judged.
-  const bool judge_task = !solver_lost && !expect_fallback;
-  check(!fell, "the robot fell (base below " + std::to_string(min_base_z) + " m or the plant's fall flag)");
-  check(!judge_task || m->hand_error_cm <= max_hand,
-        "hand error " + std::to_string(m->hand_error_cm) + " cm > " + std::to_string(max_hand));
-  check(!judge_task || !m->tracked_moving || m->tracking_rms_cm <= max_track,
-        "tracking RMS " + std::to_string(m->tracking_rms_cm) + " cm > " + std::to_string(max_track));
-  check(m->foot_slip_cm <= max_slip, "feet moved " + std::to_string(m->foot_slip_cm) + " cm > " + std::to_string(max_slip));
-  check(m->penetration_mm <= max_pen, "self-penetration " + std::to_string(m->penetration_mm) + " mm > " + std::to_string(max_pen));
-  check(!zero_overruns || overruns == 0, std::to_string(overruns) + " RT overruns in lockstep");
-  for (const auto& [hand, need] : opt.contact_min_n) {
-    check(m->contact_n[hand] >= need, hand + " contact " + std::to_string(m->contact_n[hand]) + " N < " + std::to_string(need));
-  }
-  std::string outage_line;
   if (outage_after >= 0 || outage_after_task >= 0) {
-    if (logs.rt == nullptr) return fail_input(hrp2::makeError("--outage-after needs --rt"));
-    double after = 0;
-    if (outage_after_task >= 0) {  // task time on the runtime clock: the solver's last origin
-      auto c_meas = mpc->column("t_measured_s"), c_task = mpc->column("task_time_s");
-      if (!c_meas || !c_task || mpc->rows() == 0) return fail_input(hrp2::makeError("--outage-after-task: no task time in --mpc"));
+    OutageCriteria oc;
+    oc.expect = !fallback_scenario.empty() ? OutageExpect::kStand
+                : expect_fallback          ? OutageExpect::kFallback
+                                           : OutageExpect::kResume;
+    if (outage_after_task >= 0) {
+      oc.after_task_s = outage_after_task;
+    } else {  // seconds after the runtime log's first tick, as task time
+      if (logs.rt == nullptr) return fail_input(hrp2::makeError("--outage-after needs --rt"));
+      auto c_t = logs.rt->column("t_s"), c_meas = mpc->column("t_measured_s"), c_task = mpc->column("task_time_s");
+      if (!c_t || logs.rt->rows() == 0 || !c_meas || !c_task || mpc->rows() == 0)
+        return fail_input(hrp2::makeError("--outage-after: no ticks in --rt or no task time in --mpc"));
       const std::size_t last = mpc->rows() - 1;
-      after = mpc->at(last, *c_meas) - mpc->at(last, *c_task) + outage_after_task;
-    } else {
-      auto c_t = logs.rt->column("t_s");
-      if (!c_t || logs.rt->rows() == 0) return fail_input(hrp2::makeError("--outage-after: no ticks in --rt"));
-      after = logs.rt->at(0, *c_t) + outage_after;
+      oc.after_task_s = logs.rt->at(0, *c_t) + outage_after - (mpc->at(last, *c_meas) - mpc->at(last, *c_task));
     }
-    auto o = outageFigures(*logs.rt, gt.value(), after, min_base_z);
-    if (!o) return fail_input(o.error());
-    std::printf("  outage: %s", o->tripped ? "" : "no trip\n");
-    if (o->tripped) {
-      std::printf("hold at %.3f s", o->t_trip);
-      if (o->resumed) {
-        std::printf(", resumed at %.3f s (%.0f ms in hold; largest command step %.4f rad, rate limit %.4f)", o->t_resume,
-                    o->resume_after_ms, o->resume_step_rad, o->resume_step_limit);
-      }
-      if (o->fallback) std::printf(", fallback at %.3f s", o->t_fallback);
-      std::printf(", last mode %s, %.1f s standing%s\n", o->last_mode.c_str(), o->seconds_standing,
-                  o->fell ? " (then fell)" : "");
-    }
-    check(o->tripped, "the outage did not trip the watchdog");
-    if (pause_ms >= 0 && !expect_fallback) {
-      check(o->resumed, "tracking did not resume after the pause");
-      check(!o->resumed || o->resume_step_rad <= o->resume_step_limit * (1 + 1e-6),
-            "the resume stepped a command beyond the rate limit");
-    }
-    if (expect_fallback) {
-      check(o->fallback && !o->resumed, "expected the fallback, not a resume");
-      check(o->last_mode == "fallback" || o->last_mode == "damping", "the fallback did not stay (last mode " + o->last_mode + ")");
-    }
-    char buf[512];
-    if (solver_lost) {
-      check(o->fallback, "the fallback never took over");
-      check(!o->fell && o->seconds_standing >= min_standing,
-            "stood " + std::to_string(o->seconds_standing) + " s after the trip, need " + std::to_string(min_standing));
-      std::snprintf(buf, sizeof buf, "RESULT fallback scenario=%s seconds_standing=%.1f push_n=%.0f fell=%d mode=%s\n",
-                    fallback_scenario.c_str(), o->seconds_standing, push_n, o->fell ? 1 : 0, o->last_mode.c_str());
-    } else {
-      std::snprintf(buf, sizeof buf,
-                    "RESULT recovery pause_ms=%.0f resumed=%d resume_after_ms=%.0f hand_error_cm=%.2f "
-                    "tracking_rms_cm=%.2f fallback=%d fell=%d\n",
-                    pause_ms, o->resumed ? 1 : 0, o->resumed ? o->resume_after_ms : -1.0, m->hand_error_cm,
-                    m->tracking_rms_cm, o->fallback ? 1 : 0, fell ? 1 : 0);
-    }
-    outage_line = buf;
+    oc.pause_ms = pause_ms;
+    oc.scenario = fallback_scenario;
+    oc.push_n = push_n;
+    oc.min_standing_s = min_standing;
+    c.outage = oc;
   }
-  if (jumps) {
-    std::printf("RESULT switch_jumps joints=%s switches=%d switch_mean_mrad=%.3f switch_max_mrad=%.3f "
-                "other_mean_mrad=%.3f other_p99_mrad=%.3f\n",
-                jumps_joints.c_str(), jumps->switches, jumps->switch_mean_mrad, jumps->switch_max_mrad,
-                jumps->other_mean_mrad, jumps->other_p99_mrad);
-  }
-  if (kind == "run") {
-    std::printf("RESULT run%s hand_error_cm=%.2f lag_p50_ms=%.1f overruns=%ld fell=%d tracking_rms_cm=%.2f "
-                "balance_margin_cm=%.1f lag_p99_ms=%.1f\n",
-                tag_text.c_str(), m->hand_error_cm, m->lag_p50_ms, overruns, fell ? 1 : 0, m->tracking_rms_cm,
-                m->balance_margin_cm, m->lag_p99_ms);
-  } else {
-    std::printf("RESULT scenario name=%s mode=%s%s hand_error_cm=%.2f tracking_rms_cm=%.2f fell=%d overruns=%ld "
-                "foot_slip_cm=%.2f penetration_mm=%.2f balance_margin_cm=%.1f lag_p50_ms=%.1f pass=%d\n",
-                name.c_str(), mode.c_str(), tag_text.c_str(), m->hand_error_cm, m->tracking_rms_cm, fell ? 1 : 0, overruns, m->foot_slip_cm,
-                m->penetration_mm, m->balance_margin_cm, m->lag_p50_ms, failed == 0 ? 1 : 0);
-  }
-  std::fputs(outage_line.c_str(), stdout);
-  if (logs.rt != nullptr) {
-    // Reported, not judged: the scenario's criteria above are the verdict.
-    auto est = estimatorErrors(*logs.ground_truth, *logs.rt);
-    if (est) {
-      std::printf("  base estimate vs truth: drift %.2f cm (final %.2f cm), velocity RMS %.2f cm/s, tilt RMS %.3f deg, "
-                  "yaw drift %.3f deg over %zu ticks%s\n",
-                  est->pos_drift_cm, est->pos_final_cm, est->vel_rms_cm_s, est->tilt_rms_deg, est->yaw_drift_deg,
-                  est->samples, est->non_finite != 0 ? " (and ticks with a non-finite estimate: see below)" : "");
-      if (est->non_finite != 0) std::printf("  WARNING: %zu ticks with a non-finite base estimate\n", est->non_finite);
-      std::printf("RESULT estimator scenario=%s mode=%s%s pos_drift_cm=%.2f vel_rms_cm_s=%.2f tilt_rms_deg=%.3f "
-                  "yaw_drift_deg=%.3f\n",
-                  name.c_str(), mode.c_str(), tag_text.c_str(), est->pos_drift_cm, est->vel_rms_cm_s, est->tilt_rms_deg,
-                  est->yaw_drift_deg);
-    } else {
-      std::printf("  base estimate not compared: %s\n", est.error().message.c_str());
-    }
-  }
-  return report_only || failed == 0 ? 0 : 1;
+  auto v = judgeRun(logs, overruns, jo);
+  if (!v) return fail_input(v.error());
+  std::fputs(v->report.c_str(), stdout);
+  for (const auto& r : v->results) std::printf("%s\n", r.c_str());
+  return report_only || v->pass ? 0 : 1;
 }

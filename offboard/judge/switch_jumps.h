@@ -1,4 +1,4 @@
-// tests/hil/eval/switch_jumps.h — control discontinuities at policy
+// offboard/judge/switch_jumps.h — control discontinuities at policy
 // switches (paper Fig. 3 and 4), from hrp2-rt's tick log.
 //
 // Owns the studies' discontinuity metric: for each tracking tick whose
@@ -14,7 +14,7 @@
 #include "offboard/csv/csv_table.h"
 #include "rt/core/error.h"
 
-namespace hrp2::hil {
+namespace hrp2::judge {
 
 struct JointRange {
   int first = 0, last = 0;  // inclusive
@@ -32,4 +32,4 @@ struct SwitchJumps {
 
 Expected<SwitchJumps> switchJumps(const csv::CsvTable& rt, JointRange joints, double skip_s);
 
-}  // namespace hrp2::hil
+}  // namespace hrp2::judge

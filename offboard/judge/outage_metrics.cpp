@@ -1,5 +1,5 @@
-// tests/hil/eval/outage_metrics.cpp — trips, resumes, fallbacks, falls.
-#include "tests/hil/eval/outage_metrics.h"
+// offboard/judge/outage_metrics.cpp — trips, resumes, fallbacks, falls.
+#include "offboard/judge/outage_metrics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include "hal/robot_description.h"
 
-namespace hrp2::hil {
+namespace hrp2::judge {
 
 Expected<OutageFigures> outageFigures(const CsvTable& rt, const CsvTable& gt, double after_s, double min_base_z) {
   OutageFigures f;
@@ -73,4 +73,4 @@ Expected<OutageFigures> outageFigures(const CsvTable& rt, const CsvTable& gt, do
   return f;
 }
 
-}  // namespace hrp2::hil
+}  // namespace hrp2::judge

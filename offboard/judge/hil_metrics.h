@@ -1,4 +1,4 @@
-// tests/hil/eval/hil_metrics.h — judging a hardware-in-the-loop run.
+// offboard/judge/hil_metrics.h — judging a hardware-in-the-loop run.
 //
 // Owns the figures the paper's experiments are judged by, computed from a
 // run's logs: the hand error at the end of every static target hold, the
@@ -18,7 +18,7 @@
 #include "offboard/csv/csv_table.h"
 #include "rt/core/error.h"
 
-namespace hrp2::hil {
+namespace hrp2::judge {
 
 using csv::CsvTable;
 
@@ -70,4 +70,4 @@ struct RunLogs {
 
 Expected<Metrics> evaluate(const RunLogs& logs, const EvalOptions& options);
 
-}  // namespace hrp2::hil
+}  // namespace hrp2::judge

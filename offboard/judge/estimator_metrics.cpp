@@ -1,5 +1,5 @@
-// tests/hil/eval/estimator_metrics.cpp — the estimate against the ground truth.
-#include "tests/hil/eval/estimator_metrics.h"
+// offboard/judge/estimator_metrics.cpp — the estimate against the ground truth.
+#include "offboard/judge/estimator_metrics.h"
 
 #include <algorithm>
 #include <array>
@@ -7,7 +7,7 @@
 #include <numbers>
 #include <vector>
 
-namespace hrp2::hil {
+namespace hrp2::judge {
 namespace {
 
 struct Columns {
@@ -134,4 +134,4 @@ Expected<EstimatorErrors> estimatorErrors(const CsvTable& gt, const CsvTable& rt
   return e;
 }
 
-}  // namespace hrp2::hil
+}  // namespace hrp2::judge

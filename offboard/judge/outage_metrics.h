@@ -1,4 +1,4 @@
-// tests/hil/eval/outage_metrics.h — judging a run through a solver outage.
+// offboard/judge/outage_metrics.h — judging a run through a solver outage.
 //
 // Owns the figures of issue 13's outage runs, from the runtime's tick log
 // (its mode column) and the simulator's ground truth (falls, hand):
@@ -16,7 +16,7 @@
 #include "rt/core/error.h"
 #include "offboard/csv/csv_table.h"
 
-namespace hrp2::hil {
+namespace hrp2::judge {
 
 using csv::CsvTable;
 
@@ -41,4 +41,4 @@ struct OutageFigures {
 // `min_base_z`: below it the robot counts as fallen.
 Expected<OutageFigures> outageFigures(const CsvTable& rt, const CsvTable& gt, double after_s, double min_base_z);
 
-}  // namespace hrp2::hil
+}  // namespace hrp2::judge

@@ -1,4 +1,4 @@
-// tests/hil/eval/estimator_metrics.h — how far the robot's own base
+// offboard/judge/estimator_metrics.h — how far the robot's own base
 // estimate is from the truth.
 //
 // Owns the judge's comparison of the runtime's base estimate (hrp2-rt's log:
@@ -14,7 +14,7 @@
 #include "rt/core/error.h"
 #include "offboard/csv/csv_table.h"
 
-namespace hrp2::hil {
+namespace hrp2::judge {
 
 using csv::CsvTable;
 
@@ -32,4 +32,4 @@ struct EstimatorErrors {
 // estimator) or no tick meets a ground-truth sample.
 Expected<EstimatorErrors> estimatorErrors(const CsvTable& ground_truth, const CsvTable& rt);
 
-}  // namespace hrp2::hil
+}  // namespace hrp2::judge

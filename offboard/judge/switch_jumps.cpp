@@ -1,5 +1,5 @@
-// tests/hil/eval/switch_jumps.cpp — the discontinuity metric.
-#include "tests/hil/eval/switch_jumps.h"
+// offboard/judge/switch_jumps.cpp — the discontinuity metric.
+#include "offboard/judge/switch_jumps.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include "hal/robot_description.h"
 
-namespace hrp2::hil {
+namespace hrp2::judge {
 
 Expected<JointRange> parseJointRange(std::string_view text) {
   const auto bad = [&] {
@@ -67,4 +67,4 @@ Expected<SwitchJumps> switchJumps(const csv::CsvTable& rt, JointRange joints, do
   return s;
 }
 
-}  // namespace hrp2::hil
+}  // namespace hrp2::judge

@@ -1,12 +1,12 @@
-// tests/hil/eval/hil_metrics.cpp — the figures of a run.
-#include "tests/hil/eval/hil_metrics.h"
+// offboard/judge/hil_metrics.cpp — the figures of a run.
+#include "offboard/judge/hil_metrics.h"
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
-namespace hrp2::hil {
+namespace hrp2::judge {
 namespace {
 
 using Vec3 = std::array<double, 3>;
@@ -252,4 +252,4 @@ Expected<Metrics> evaluate(const RunLogs& logs, const EvalOptions& opt) {
   return m;
 }
 
-}  // namespace hrp2::hil
+}  // namespace hrp2::judge

@@ -1,6 +1,6 @@
-// tests/hil/eval/estimator_metrics_test.cpp — the judge's estimate-vs-truth
+// offboard/judge/estimator_metrics_test.cpp — the judge's estimate-vs-truth
 // comparison when the runtime's ticks and the truth's samples have a phase.
-#include "tests/hil/eval/estimator_metrics.h"
+#include "offboard/judge/estimator_metrics.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 
 namespace {
 
-using hrp2::hil::CsvTable;
+using hrp2::judge::CsvTable;
 
 std::string tempPath(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("hrp2_estimator_metrics_" + name)).string();
@@ -48,12 +48,12 @@ void writeLogs(const std::string& gt, const std::string& rt, double phase, doubl
   std::fclose(r);
 }
 
-hrp2::Expected<hrp2::hil::EstimatorErrors> errors(const std::string& gt, const std::string& rt) {
+hrp2::Expected<hrp2::judge::EstimatorErrors> errors(const std::string& gt, const std::string& rt) {
   auto g = CsvTable::read(gt);
   auto r = CsvTable::read(rt);
   if (!g) return g.error();
   if (!r) return r.error();
-  return hrp2::hil::estimatorErrors(*g, *r);
+  return hrp2::judge::estimatorErrors(*g, *r);
 }
 
 TEST(EstimatorMetrics, TicksBetweenTruthSamplesAreComparedWithTheInterpolatedTruth) {

@@ -1,0 +1,8 @@
+# A stall of the link in lockstep (issue 13): for 500 ms of simulated time
+# from 4.5 s no policy reaches the robot (hrp2-rt --link-outage, repeatable).
+# The runtime holds, resumes by itself and the experiment passes.
+scenario: pause_500ms
+extends: whole_body
+faults:
+  - {link_outage: {at: 4.5, ms: 500}}
+criteria: {outage: resume}
