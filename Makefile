@@ -11,7 +11,8 @@
 #                    shipped identified model; RUN_PLANT=nominal, RUN_MODEL=identify|nominal|FILE; a live view
 #                    opens with a display (VIEW=0: off)
 #   make hil         the paper's experiments, lockstep and wall clock (RESULT lines)
-#   make studies     the paper's studies, tables in out/studies/studies.md
+#   make hil-repeat  each wall-clock experiment RUNS times (20) on both plants: pass rates
+#   make studies     the paper's studies, tables in out/studies/studies.md (STUDIES=12345: and the lag sweep)
 #   make soak        10 min at 1 kHz beside cyclictest (SOAK_SECONDS)
 #   make bench       benchmarks (RESULT lines)
 #   make jitter      RT loop vs cyclictest latency (RESULT lines)
@@ -30,15 +31,17 @@ VIEW ?= 1
 # The robot make run simulates: realistic (servo gains, mass, friction,
 # sensor errors, latency the solver does not know) or nominal (the model).
 RUN_PLANT ?= realistic
-# The solver's model: a shipped identified file (its header says the command
-# that made it), `identify` to identify the plant now (minutes), or `nominal`.
-RUN_MODEL ?= offboard/model/identified/realistic.yaml
+# The solver's model: empty for the scenario's (on the realistic robot the
+# shipped offboard/model/identified/realistic.yaml, whose header says the
+# command that made it; on the nominal one the nominal model), a file
+# hrp2-sysid wrote, `identify` to identify the plant now (minutes), or `nominal`.
+RUN_MODEL ?=
 JITTER_SECONDS ?= 10
 SOAK_SECONDS ?= 600
 FUZZ_SECONDS ?= 60
 FUZZ_JOBS ?= $(JOBS)
 
-.PHONY: all deps build test test-unit test-slow test-tsan test-fuzz fuzz fuzz-build cross run hil studies soak bench jitter clean
+.PHONY: all deps build test test-unit test-slow test-tsan test-fuzz fuzz fuzz-build cross run hil hil-repeat studies soak bench jitter clean
 
 all: build
 
@@ -90,20 +93,38 @@ cross: deps
 	@cmake --build build-aarch64 -j $(JOBS)
 	cd build-aarch64 && ctest -j $(JOBS) $(CTEST_FLAGS)
 
-# The main job: the simulated robot (hrp2-rt + MuJoCo plant) and hrp2-mpc
-# over DDS, whole-body reaching for a moving target (tests/hil/main_job.sh).
-run: build
-	VIEW=$(VIEW) bash tests/hil/main_job.sh $(BUILD) out/run $(RUN_SECONDS) $(RUN_PAUSE) --plant $(RUN_PLANT) \
-	  $(if $(filter identify,$(RUN_MODEL)),--identified,$(if $(filter nominal,$(RUN_MODEL)),,--gains $(RUN_MODEL)))
+LAUNCH = $(BUILD)/offboard/launch/hrp2-launch
+RUNS ?= 20
 
-# The paper's experiments, lockstep and wall clock, with figures.
+# The main job: the simulated robot (hrp2-sim + hrp2-rt over shared memory)
+# and hrp2-mpc over DDS, whole-body reaching for a moving target
+# (hrp2-launch main: the scenario offboard/task/scenarios/run.yaml).
+run: build
+	$(LAUNCH) main --out out/run --seconds $(RUN_SECONDS) --plant $(RUN_PLANT) --view $(VIEW) \
+	  $(if $(RUN_MODEL),--model $(RUN_MODEL)) $(if $(RUN_PAUSE),--pause $(RUN_PAUSE))
+
+# The paper's experiments, lockstep and wall clock, on both plants (the
+# realistic one with the solver on its identified model), then whole-body
+# over CAN; RESULT lines and figures.
 hil: build
-	bash tests/hil/hil.sh $(BUILD) out/hil
+	$(LAUNCH) run upper_body whole_body multi_contact --clock lockstep,wallclock --plant nominal,realistic --model auto \
+	  --figures --out out/hil
+	$(LAUNCH) run whole_body --clock wallclock --robot can --plant nominal,realistic --model auto --figures --out out/hil/can
+
+# Pass rates: every wall-clock experiment RUNS times on both plants, and
+# whole-body over CAN (RESULT pass-rate lines; not part of make test: time).
+hil-repeat: build
+	$(LAUNCH) run upper_body whole_body multi_contact --clock wallclock --plant nominal,realistic --model auto \
+	  --repeat $(RUNS) --out out/hil-repeat
+	$(LAUNCH) run whole_body --clock wallclock --robot can --plant nominal,realistic --model auto --repeat $(RUNS) \
+	  --out out/hil-repeat/can
 
 # The paper's studies (state prediction, state update, tracking modes,
-# model mismatch) in lockstep: out/studies/studies.md and figures.
+# model mismatch) in lockstep: out/studies/studies.md and figures;
+# STUDIES=5 (or 12345) adds the lag sweep.
+STUDIES ?= 1234
 studies: build
-	bash tests/hil/studies.sh $(BUILD) out/studies
+	$(LAUNCH) studies out/studies --only $(STUDIES)
 
 # 10 minutes at 1 kHz on the wall clock beside cyclictest (issue 7 §5).
 soak: build

@@ -17,7 +17,7 @@ namespace hrp2::launch {
 namespace {
 
 struct Range {
-  unsigned lo = 172, hi = 229;
+  unsigned lo = 174, hi = 229;
 };
 
 Expected<Range> range() {
@@ -37,6 +37,15 @@ Expected<Range> range() {
 Expected<DomainLease> DomainLease::acquire(double wait_s) {
   auto r = range();
   if (!r) return r.error();
+  return acquireIn(r->lo, r->hi, wait_s);
+}
+
+Expected<DomainLease> DomainLease::acquireExactly(unsigned domain, double wait_s) {
+  if (domain > 232) return makeError("DDS domain " + std::to_string(domain) + ": valid ids are 0-232");
+  return acquireIn(domain, domain, wait_s);
+}
+
+Expected<DomainLease> DomainLease::acquireIn(unsigned lo, unsigned hi, double wait_s) {
   const char* env = std::getenv("HRP2_DDS_DOMAIN_DIR");
   const std::string dir = env != nullptr && *env != '\0' ? env : "/tmp/hrp2-dds-domains";
   if (::mkdir(dir.c_str(), 01777) != 0 && errno != EEXIST) {
@@ -45,7 +54,7 @@ Expected<DomainLease> DomainLease::acquire(double wait_s) {
   (void)::chmod(dir.c_str(), 01777);  // every user's runs share the range (mkdir honours the umask)
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(wait_s);
   for (;;) {
-    for (unsigned d = r->lo; d <= r->hi; ++d) {
+    for (unsigned d = lo; d <= hi; ++d) {
       const std::string path = dir + "/domain-" + std::to_string(d) + ".lock";
       const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
       if (fd < 0) continue;  // another user's file we may not open: not ours to take
@@ -53,7 +62,7 @@ Expected<DomainLease> DomainLease::acquire(double wait_s) {
       ::close(fd);
     }
     if (std::chrono::steady_clock::now() >= until) {
-      return makeError("DDS domains " + std::to_string(r->lo) + "-" + std::to_string(r->hi) +
+      return makeError("DDS domains " + std::to_string(lo) + "-" + std::to_string(hi) +
                        ": every one is in use by another run (lock files in " + dir + ")");
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(200));

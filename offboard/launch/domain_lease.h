@@ -5,9 +5,9 @@
 // never see each other's traffic: each domain of the launcher's range has a
 // lock file, and a run holds an exclusive flock on the first free one for as
 // long as it lives. The kernel drops the lock when the launcher ends, however
-// it ends, so a crashed run never leaks its domain. Range 172..229 unless
+// it ends, so a crashed run never leaks its domain. Range 174..229 unless
 // HRP2_DDS_DOMAINS=LO-HI says otherwise (tests/dds owns 100..159, the view
-// tests 170..171); lock files in $HRP2_DDS_DOMAIN_DIR, default
+// tests 170..173, which name theirs with --domain); lock files in $HRP2_DDS_DOMAIN_DIR, default
 // /tmp/hrp2-dds-domains.
 #pragma once
 
@@ -21,6 +21,9 @@ class DomainLease {
  public:
   // The first free domain of the range (waits up to `wait_s` for one).
   static Expected<DomainLease> acquire(double wait_s = 60);
+  // Exactly `domain` (a test that starts an observer on it first), waiting
+  // up to `wait_s` for another run to free it.
+  static Expected<DomainLease> acquireExactly(unsigned domain, double wait_s = 60);
   DomainLease(DomainLease&& o) noexcept : domain_(o.domain_), fd_(o.fd_) { o.fd_ = -1; }
   DomainLease& operator=(DomainLease&& o) noexcept;
   DomainLease(const DomainLease&) = delete;
@@ -31,6 +34,7 @@ class DomainLease {
 
  private:
   DomainLease(unsigned d, int fd) : domain_(d), fd_(fd) {}
+  static Expected<DomainLease> acquireIn(unsigned lo, unsigned hi, double wait_s);
   unsigned domain_ = 0;
   int fd_ = -1;
 };

@@ -60,6 +60,7 @@ struct RunArgs {
   MatrixOptions opt;
   std::string clocks, robots, plants, models, lags, seeds;
   double tau_ms = -1, duration = -1;
+  int domain = -1;
   std::string tracking;
   std::vector<std::string> sim, solver, runtime, faults;
 };
@@ -85,6 +86,10 @@ void addRunOptions(CLI::App& cmd, RunArgs& a) {
   cmd.add_option("--fault", a.faults, "more faults, as a scenario's faults: entries in YAML flow form, e.g. "
                                       "'{push: {at: 3, force: [160, 0, 0], duration: 0.2}}'");
   cmd.add_flag("--report-only", a.opt.report_only, "figures only: never fail on the criteria");
+  cmd.add_flag("--figures", a.opt.figures, "each run's figures (Fig. 3-5) into its folder");
+  cmd.add_option("--domain", a.domain, "this DDS domain for the runs (default: the first free one of the launcher's range)")
+      ->check(CLI::Range(0, 232));
+  cmd.add_option("--link", a.axes.link_opts, "more dds: options for both ends, k=v,... (e.g. deadline_ms=5000)");
 }
 
 Status finishRunArgs(RunArgs& a) {
@@ -108,6 +113,7 @@ Status finishRunArgs(RunArgs& a) {
     for (double s : *v) a.axes.seeds.push_back(static_cast<long>(s));
   }
   if (a.tau_ms >= 0) a.axes.tau_ms = a.tau_ms;
+  if (a.domain >= 0) a.axes.domain = static_cast<unsigned>(a.domain);
   if (a.duration > 0) a.axes.duration_s = a.duration;
   if (!a.tracking.empty()) a.axes.tracking = a.tracking;
   if (Status s = addKeyValues(a.sim, "--sim", a.axes.sim, nullptr); !s) return s;

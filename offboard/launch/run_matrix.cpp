@@ -163,6 +163,8 @@ Expected<std::vector<MatrixRun>> expandAxes(const Axes& ax, const MatrixOptions&
                   req.spec = std::move(s);
                   req.out_dir = single ? opt.out_root : opt.out_root + "/" + dir;
                   req.report_only = opt.report_only;
+                  req.domain = ax.domain;
+                  req.link_opts = ax.link_opts;
                   runs.push_back(MatrixRun{std::move(req), std::nullopt, ""});
                 }
   }
@@ -246,6 +248,16 @@ int runMatrix(std::vector<MatrixRun>& runs, const MatrixOptions& opt, const Bina
     }
     r.outcome = std::move(o.value());
     if (!r.outcome->verdict.pass) ++failed;
+    if (opt.figures) {
+      const std::string& d = r.request.out_dir;
+      auto c = ChildProcess::spawn(spawnSpec("figures",
+                                             {"/bin/bash", bin.source_dir + "/tests/pictures/figures.sh", d + "/rt.csv", d + "/mpc.csv",
+                                              d + "/figures", "--title",
+                                              s.name + " (" + std::string(toString(s.clock)) + ", " + std::string(toString(s.robot.path)) +
+                                                  ", " + s.robot.plant + ")"},
+                                             "/dev/null", d + "/figures.err"));
+      if (!c || (c->wait(-1), c->exitCode() != 0)) std::fprintf(log, "  (figures failed: %s/figures.err)\n", d.c_str());
+    }
   }
   if (opt.dry_run) return failed;
   if (runs.size() > 1) {

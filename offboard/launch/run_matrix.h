@@ -38,12 +38,15 @@ struct Axes {
   std::optional<std::string> tracking;
   scenario::KeyValues sim, solver, runtime;  // more keys on top of the scenario's
   std::vector<scenario::Fault> faults;       // more faults on top of the scenario's
+  std::optional<unsigned> domain;            // one DDS domain for every run (in turn), not the first free one
+  std::string link_opts;                     // more dds: options for both ends
 };
 
 struct MatrixOptions {
   std::string out_root = "out/launch";
   bool report_only = false;
   bool dry_run = false;   // print each run's command lines, start nothing
+  bool figures = false;   // each run's figures into its folder (tests/pictures/figures.sh: gnuplot)
   std::string identify_root;  // identified models (default: OUT_ROOT/identify)
 };
 

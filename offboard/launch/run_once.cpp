@@ -163,7 +163,7 @@ Expected<RunOutcome> runOnce(const RunRequest& req, const Binaries& bin, std::FI
   // This run's logs only: the judge must never read a previous run's.
   for (const char* f : {"mpc.csv", "rt.csv", "gt.csv", "rt.txt", "mpc.txt", "fault.txt"}) std::filesystem::remove(out + "/" + f, ec);
 
-  auto lease = DomainLease::acquire();
+  auto lease = req.domain ? DomainLease::acquireExactly(*req.domain) : DomainLease::acquire();
   if (!lease) return lease.error();
   auto plan = planRun(req, lease->domain(), bin);
   if (!plan) return plan.error();

@@ -87,7 +87,8 @@ Expected<Plan> planRun(const RunRequest& req, unsigned domain, const Binaries& b
                   ":" + formatNumber(f.force_n[2]) + ":" + formatNumber(f.duration_s);
   }
   const std::string scene = std::string(model::toString(task->model.scene));
-  const std::string link = "dds:domain=" + std::to_string(domain) + ",config=loopback";
+  const std::string link =
+      "dds:domain=" + std::to_string(domain) + ",config=loopback" + (req.link_opts.empty() ? "" : "," + req.link_opts);
 
   // The solver.
   const double tau_ms = s.tau_ms.value_or(s.lag_ms);

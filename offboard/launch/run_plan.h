@@ -9,6 +9,7 @@
 // plan can be printed (--dry-run) and tested as it is.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -37,6 +38,8 @@ struct RunRequest {
   std::string mpc_status = "lines";  // hrp2-mpc --status
   double status_every_s = 2;         // hrp2-rt --status-every
   double state_timeout_s = 20;       // hrp2-mpc --state-timeout
+  std::optional<unsigned> domain;    // this DDS domain (leased all the same), not the first free one
+  std::string link_opts;             // more dds: options for both ends ("deadline_ms=5000")
 };
 
 struct Plan {
