@@ -1,4 +1,4 @@
-// offboard/sysid/main.cpp — hrp2-sysid: record, identify, mass, judge, check.
+// offboard/sysid/main.cpp — hrp2-sysid: record, identify, mass, judge, check, flow.
 //
 //   hrp2-sysid record   --hal=sim:scene=hanging --out log.csv [--joints ..]
 //   hrp2-sysid record   --hal=sim:scene=flat --stand 3 --out stand.csv
@@ -6,12 +6,15 @@
 //   hrp2-sysid mass     --log stand.csv --gains gains.yaml --out model.yaml
 //   hrp2-sysid judge    --sim ARGS --model model.yaml
 //   hrp2-sysid check    [--noise-counts 50] [--scatter 0.25] [--seed 1]
+//   hrp2-sysid flow     --sim PLANT_KEYS --out DIR [--threads N] [--force]
 //
 // `check` is the end-to-end figure: it draws true gains, records the
 // excitation from the simulated robot with those gains and encoder noise,
 // identifies, prints the identified-vs-true table and a RESULT line.
 // `judge` holds an identified model against the simulated plant's truth
 // (what only the simulator knows: for judging, never for the solver).
+// `flow` is the paper's whole identification on a simulated plant (flow.h).
+// Exit status: 0 done, 2 bad input, 1 refused or failed (one line why).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -20,12 +23,12 @@
 
 #include <CLI/CLI.hpp>
 
-#include "drivers/sim/sim_backend.h"
-#include "hal/model_backend.h"
-#include "hal/registry.h"
+#include "offboard/sysid/flow.h"
 #include "offboard/sysid/identify.h"
+#include "offboard/sysid/judge.h"
 #include "offboard/sysid/mass.h"
-#include "offboard/sysid/record.h"
+#include "offboard/sysid/record_spec.h"
+#include "offboard/sysid/report.h"
 #include "rt/core/clock.h"
 
 namespace hal = hrp2::hal;
@@ -54,67 +57,17 @@ int fail(const std::string& message) {
   return 1;
 }
 
-hrp2::Expected<sysid::SysidLog> recordWith(const std::string& hal_spec, bool wall, const std::vector<int>& joints,
-                                           const sysid::ExcitationOptions& eo, double period_ms, double stand_s = 0) {
-  hal::Registry reg;
-  hal::registerModelBackend(reg);
-  hrp2::sim::registerSimBackend(reg);
-  hrp2::rt::SimClock sim_clock;
-  hrp2::rt::WallClock wall_clock;
-  hrp2::rt::Clock& clock = wall ? static_cast<hrp2::rt::Clock&>(wall_clock) : sim_clock;
-  const auto period_ns = static_cast<std::int64_t>(std::llround(period_ms * 1e6));
-  auto backend = reg.create(hal_spec, {&clock, period_ns});
-  if (!backend) return backend.error();
-  sysid::RecordOptions ro;
-  ro.period_ns = period_ns;
-  if (stand_s > 0) {  // standing still, with the ankle force/torque sensors
-    ro.log_ft[0] = ro.log_ft[1] = true;
-    return sysid::recordStanding(*backend.value(), clock, stand_s, ro);
-  }
-  auto exc = sysid::Excitation::create(joints, eo);
-  if (!exc) return exc.error();
-  return sysid::record(*backend.value(), clock, exc.value(), ro);
+// Bad input exits 2 (a flag, a key, a file's contents), a refusal or a failure 1.
+int fail(const hrp2::Error& e) {
+  std::fprintf(stderr, "hrp2-sysid: %s\n", e.message.c_str());
+  return e.code == hrp2::ErrorCode::kInvalid ? 2 : 1;
 }
 
-void printTable(const sysid::IdentifyResult& r, const model::ServoGains* truth, double* max_err_pct) {
-  std::printf("%-14s %10s %10s %8s %8s %8s %8s", "joint", "K1", "K2", "se_K1%", "se_K2%", "f_Nm", "se_f_Nm");
-  if (truth != nullptr) std::printf(" %10s %10s %8s %8s", "K1_true", "K2_true", "err_K1%", "err_K2%");
-  std::printf(" %10s %6s\n", "rms_rad", "evals");
-  double worst = 0;
-  for (const auto& f : r.fits) {
-    const auto k = static_cast<std::size_t>(f.joint);
-    std::printf("%-14s %10.2f %10.3f %8.2f %8.2f %8.3f %8.3f", std::string(hal::joints()[k].name).c_str(), f.gains.k1,
-                f.gains.k2, 100 * f.rel_std_error_k1, 100 * f.rel_std_error_k2, f.friction_nm, f.std_error_friction_nm);
-    if (truth != nullptr) {
-      const auto& t = truth->joint[k];
-      const double e1 = 100 * std::abs(f.gains.k1 - t.k1) / t.k1, e2 = 100 * std::abs(f.gains.k2 - t.k2) / t.k2;
-      worst = std::max({worst, e1, e2});
-      std::printf(" %10.2f %10.3f %8.2f %8.2f", t.k1, t.k2, e1, e2);
-    }
-    std::printf(" %10.2e %6d%s\n", f.rms_error_rad, f.evaluations, f.refitted ? " (refitted: see below)" : "");
-  }
-  if (r.refits > 0) {
-    std::printf("refitted %d outlier fit%s (residual over 5x the median joint's) from the other joints' ratios\n", r.refits,
-                r.refits == 1 ? "" : "s");
-  }
-  std::printf("command latency %.0f ms (scan cost:", 1e3 * r.latency_s);
-  for (double c : r.latency_scan_cost) std::printf(" %.3g", c);
-  std::printf(")\n");
-  if (max_err_pct != nullptr) *max_err_pct = worst;
-}
-
-// What the gains file says beside the numbers: where they came from and how well they are known.
-std::string provenance(const std::string& what, const sysid::IdentifyResult& r) {
-  std::string s = what + "\ncommand latency found " + std::to_string(static_cast<int>(std::lround(1e3 * r.latency_s))) +
-                  " ms\nper joint: standard errors of K1, K2 (%), dry friction (Nm) +- its standard error";
-  for (const auto& f : r.fits) {
-    char line[160];
-    std::snprintf(line, sizeof line, "\n  %-13s se %.2f %% / %.2f %%, friction %.3f +- %.3f Nm",
-                  std::string(hal::joints()[static_cast<std::size_t>(f.joint)].name).c_str(), 100 * f.rel_std_error_k1,
-                  100 * f.rel_std_error_k2, f.friction_nm, f.std_error_friction_nm);
-    s += line;
-  }
-  return s;
+// This program's file: a gains.yaml older than it is identified again.
+std::string flow_program() {
+  std::error_code ec;
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string() : self.string();
 }
 
 }  // namespace
@@ -191,7 +144,20 @@ int main(int argc, char** argv) {
     sc->add_option("--huber", io.huber_rad, "Huber loss scale of a residual, rad (0: least squares)");
     sc->add_flag("--no-friction", no_friction, "do not fit the joints' dry friction");
   }
-  CLI11_PARSE(app, argc, argv);
+  auto* flw = app.add_subcommand("flow", "the paper's identification on a simulated plant: mass standing still, the hanging "
+                                        "excitation, K1, K2; writes OUT/gains.yaml and judges it against the plant's truth");
+  sysid::FlowOptions fo;
+  flw->add_option("--sim", fo.plant_keys, "the plant's --hal=sim keys (plant=realistic,seed=3,..; not scene, log or mode)");
+  flw->add_option("--out", fo.out_dir, "output folder: gains.yaml (hrp2-mpc --gains), the logs and reports")->required();
+  flw->add_option("--threads", fo.threads, "worker threads");
+  flw->add_option("--model-dir", fo.model_dir, "HRP-2 model folder");
+  flw->add_flag("--force", fo.force, "identify again even when OUT/gains.yaml was made on these keys by this binary");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;  // --help: 0; a bad flag: bad input
+  }
 
   io.max_latency_s = 1e-3 * max_latency_ms;
   io.fit_friction = !no_friction;
@@ -207,7 +173,7 @@ int main(int argc, char** argv) {
   }
 
   if (rec->parsed()) {
-    auto log = recordWith(hal_spec, wall, *joints, eo, period_ms, stand_s);
+    auto log = sysid::recordFromSpec(hal_spec, wall, *joints, eo, period_ms, stand_s);
     if (!log) return fail(log.error().message);
     if (auto st = sysid::writeLogCsv(out_log, log.value()); !st) return fail(st.error().message);
     std::printf("recorded %zu rows (%.1f s) to %s\n", log->rows(), log->t.back(), out_log.c_str());
@@ -229,13 +195,13 @@ int main(int argc, char** argv) {
       has_truth = true;
     }
     double worst = 0;
-    printTable(r.value(), has_truth ? &truth : nullptr, &worst);
+    std::fputs(sysid::fitTable(r.value(), has_truth ? &truth : nullptr, &worst).c_str(), stdout);
     if (!out_gains.empty()) {
       // The model the replays used: these gains on the prior's mass.
       const model::IdentifiedModel out{r->gains, io.mass_scale};
       std::string what = "identified by hrp2-sysid from " + in_log;
       if (!prior_file.empty()) what += "\nstart gains and mass scale from " + prior_file;
-      if (auto st = model::writeModelFile(out_gains, out, provenance(what, r.value())); !st) return fail(st.error().message);
+      if (auto st = model::writeModelFile(out_gains, out, sysid::provenance(what, r.value())); !st) return fail(st.error().message);
       std::printf("wrote %s\n", out_gains.c_str());
     }
     if (has_truth) std::printf("RESULT sysid joints=%zu max_gain_error_pct=%.3f\n", r->fits.size(), worst);
@@ -255,49 +221,31 @@ int main(int argc, char** argv) {
       out.gains = g->gains;
     }
     out.mass_scale = fit->mass_scale;
-    char what[512];
-    std::snprintf(what, sizeof what,
-                  "mass from standing still (%s, %zu rows): %.2f kg above the ankle sensors, the model %.2f kg\n"
-                  "centre of pressure (%.1f, %.1f) mm, the model's CoM (%.1f, %.1f) mm: offset (%.1f, %.1f) mm (not applied)",
-                  stand_log.c_str(), fit->rows, fit->measured_kg, fit->model_kg, 1e3 * fit->cop_m[0], 1e3 * fit->cop_m[1],
-                  1e3 * fit->model_com_m[0], 1e3 * fit->model_com_m[1], 1e3 * fit->com_offset_m[0], 1e3 * fit->com_offset_m[1]);
-    std::printf("%s\nmass scale %.4f (vertical force scatter %.2f %%)\n", what, fit->mass_scale, 100 * fit->force_scatter);
+    const std::string what = sysid::massComment(fit.value(), stand_log);
+    std::fputs(sysid::massReport(fit.value(), stand_log).c_str(), stdout);
     if (!out_model.empty()) {
-      const std::string comment = std::string(what) + (gains_in.empty() ? "" : "\ngains from " + gains_in);
+      const std::string comment = what + (gains_in.empty() ? "" : "\ngains from " + gains_in);
       if (auto st = model::writeModelFile(out_model, out, comment); !st) return fail(st.error().message);
       std::printf("wrote %s\n", out_model.c_str());
     }
-    std::printf("RESULT sysid-mass mass_scale=%.4f com_offset_x_mm=%.1f com_offset_y_mm=%.1f\n", fit->mass_scale,
-                1e3 * fit->com_offset_m[0], 1e3 * fit->com_offset_m[1]);
+    std::fputs(sysid::massResult(fit.value()).c_str(), stdout);
     return 0;
   }
 
   if (jdg->parsed()) {
     // The judge's side: the plant's truth, which the solver never reads.
-    auto cfg = hrp2::sim::parseSimConfig(judge_sim);
-    if (!cfg) return fail(cfg.error().message);
-    auto plant = hrp2::sim::Plant::create(*cfg);
-    if (!plant) return fail(plant.error().message);
     auto ident = model::readModelFile(judge_model);
-    if (!ident) return fail(ident.error().message);
-    const model::ServoGains& truth = (*plant)->trueGains();
-    double worst = 0, sum = 0;
-    int worst_j = 0;
-    for (std::size_t k = 0; k < truth.joint.size(); ++k) {
-      const double e1 = 100 * std::abs(ident->gains.joint[k].k1 / truth.joint[k].k1 - 1.0);
-      const double e2 = 100 * std::abs(ident->gains.joint[k].k2 / truth.joint[k].k2 - 1.0);
-      sum += e1 + e2;
-      if (std::max(e1, e2) > worst) {
-        worst = std::max(e1, e2);
-        worst_j = static_cast<int>(k);
-      }
-    }
-    const double mass_err = 100 * std::abs(ident->mass_scale / (*plant)->trueMassScale() - 1.0);
-    std::printf("identified vs the plant's truth: gains worst %.2f %% (%s), mean %.2f %%; mass scale %.4f vs %.4f\n", worst,
-                std::string(hal::joints()[static_cast<std::size_t>(worst_j)].name).c_str(),
-                sum / (2.0 * hal::kNumJoints), ident->mass_scale, (*plant)->trueMassScale());
-    std::printf("RESULT identify gains_max_error_pct=%.2f gains_mean_error_pct=%.2f mass_error_pct=%.2f\n", worst,
-                sum / (2.0 * hal::kNumJoints), mass_err);
+    if (!ident) return fail(ident.error());
+    auto j = sysid::judgeModel(judge_sim, ident.value());
+    if (!j) return fail(j.error());
+    std::fputs((sysid::judgementLine(j.value()) + sysid::judgementResult(j.value())).c_str(), stdout);
+    return 0;
+  }
+
+  if (flw->parsed()) {
+    fo.program = flow_program();
+    auto r = sysid::runFlow(fo, stdout);
+    if (!r) return fail(r.error());
     return 0;
   }
 
@@ -316,7 +264,7 @@ int main(int argc, char** argv) {
   std::snprintf(spec, sizeof spec, "sim:scene=hanging,noise_counts=%g,seed=%u,gains=%s%s%s", noise_counts, seed,
                 truth_path.c_str(), io.model_dir.empty() ? "" : ",model_dir=", io.model_dir.c_str());
   const auto t0 = hrp2::rt::monotonicNowNs();
-  auto log = recordWith(spec, false, *joints, eo, period_ms);
+  auto log = sysid::recordFromSpec(spec, false, *joints, eo, period_ms);
   std::filesystem::remove(truth_path);
   if (!log) return fail(log.error().message);
   const auto t1 = hrp2::rt::monotonicNowNs();
@@ -325,7 +273,7 @@ int main(int argc, char** argv) {
   if (!r) return fail(r.error().message);
   const auto t2 = hrp2::rt::monotonicNowNs();
   double worst = 0;
-  printTable(r.value(), &truth, &worst);
+  std::fputs(sysid::fitTable(r.value(), &truth, &worst).c_str(), stdout);
   std::printf("recorded %.1f s of excitation in %.1f s, identified in %.1f s (%d threads, %d passes), noise %g counts\n",
               log->t.back(), 1e-9 * static_cast<double>(t1 - t0), 1e-9 * static_cast<double>(t2 - t1), io.threads,
               io.passes, noise_counts);

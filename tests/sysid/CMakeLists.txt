@@ -18,3 +18,12 @@ add_test(NAME sysid_shipped_model_matches_the_plant
           --model ${PROJECT_SOURCE_DIR}/offboard/model/identified/realistic.yaml)
 set_tests_properties(sysid_shipped_model_matches_the_plant PROPERTIES LABELS sysid TIMEOUT 60
   PASS_REGULAR_EXPRESSION "RESULT identify .*gains_max_error_pct=1?[0-9]\\.[0-9]+ gains_mean_error_pct=[0-4]\\.[0-9]+ mass_error_pct=0\\.[0-9]+")
+
+# hrp2-sysid flow's bad input and its reuse rule (seconds; the flow's
+# identification is tests/hil's hil_identify_realistic).
+hrp2_add_gtest(sysid_flow_test
+  SOURCES flow_test.cpp
+  LIBS hrp2_sysid_sim
+  LABEL sysid)
+target_compile_definitions(sysid_flow_test PRIVATE
+  HRP2_SHIPPED_MODEL="${PROJECT_SOURCE_DIR}/offboard/model/identified/realistic.yaml")
