@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "rt/runtime/runtime_summary.h"
+
 namespace hrp2::mpc {
 
 namespace {
@@ -72,6 +74,24 @@ Status InProcessRobot::finish(std::FILE* out) {
     return makeError("the robot ended in a HAL fault: " + std::string(st.hal_fault.detail));
   }
   return Status::Ok();
+}
+
+void InProcessRobot::summarize(rt::SummaryFields& f) const {
+  const rt::RuntimeStatus st = runtime_->status();
+  const sim::GroundTruthSummary gt = plant_->groundTruthSummary();
+  const double seconds = static_cast<double>(st.loop.ticks * static_cast<std::uint64_t>(kControlPeriodNs)) * 1e-9;
+  const rt::SummaryFields robot = rt::runtimeSummary(st, runtime_->rejects(), 1e9 / static_cast<double>(kControlPeriodNs), seconds);
+  for (const auto& [k, v] : robot.items()) f.add("robot_" + k, v);
+  f.add("robot_fell", gt.fell);
+  f.add("robot_sim_seconds", gt.last.t, 3);
+  f.add("robot_min_base_z_m", gt.samples > 0 ? gt.min_base_z : 0.0, 3);
+  f.add("robot_max_tilt_deg", gt.max_tilt_rad * 180.0 / std::numbers::pi, 2);
+  f.add("robot_max_foot_slip_cm", gt.max_foot_slip * 100.0, 2);
+  const char* axis[] = {"x", "y", "z"};
+  for (std::size_t k = 0; k < 3; ++k) f.add(std::string("robot_right_hand_") + axis[k] + "_m", gt.last.right_hand_pos[k], 4);
+  for (std::size_t k = 0; k < 3; ++k) f.add(std::string("robot_left_hand_") + axis[k] + "_m", gt.last.left_hand_pos[k], 4);
+  f.add("robot_right_hand_contact_n", gt.last.right_hand_contact_n, 1);
+  f.add("robot_left_hand_contact_n", gt.last.left_hand_contact_n, 1);
 }
 
 }  // namespace hrp2::mpc

@@ -33,6 +33,7 @@ class InProcessRobot final : public SolverEnd {
   bool finished() const noexcept override { return started_ && !runtime_->running(); }
   void close() override;
   Status finish(std::FILE* out) override;
+  void summarize(rt::SummaryFields& f) const override;
 
   // Tests and tools (between or after ticks).
   const rt::Runtime& runtime() const noexcept { return *runtime_; }

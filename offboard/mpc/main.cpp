@@ -9,7 +9,8 @@
 // from --target scripts, a live status line and, with --csv, a per-cycle
 // log, signal handling, and at the end a summary. Exit codes: 0 done, 1 the
 // run failed (a fall, an engine error), 2 bad flags or input files, 3 a
-// link that could not start (one line saying which).
+// link that could not start (one line saying which). The last line on
+// stdout is the machine-readable MPCSUMMARY (README "Binaries and their flags").
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -25,6 +26,8 @@
 #include "offboard/mpc/scripted_targets.h"
 #include "offboard/mpc/solver_end.h"
 #include "offboard/task/task_instance.h"
+#include "rt/core/spec_args.h"
+#include "rt/core/summary_line.h"
 
 namespace {
 
@@ -212,12 +215,35 @@ int main(int argc, char** argv) {
   watcher.join();
   printer.finish();
 
-  std::fprintf(stderr,
-               "hrp2-mpc: %llu cycles; median per cycle (after the first): solve %.1f ms = derivatives %.1f + backward %.1f"
-               " + line search %.1f ms; measured lag median %.0f ms\n",
-               static_cast<unsigned long long>((*loop)->cycles()), median(fan.solve_ms), median(fan.deriv_ms),
-               median(fan.back_ms), median(fan.ls_ms), median(fan.lag_ms));
+  // The numbers of the run, once: the human line and MPCSUMMARY (README
+  // "Binaries and their flags") are written from the same fields.
+  rt::SummaryFields f;
+  f.add("task", ti->spec.name);
+  f.add("link", std::string(rt::splitSpec(link).first));
+  f.add("cycles", (*loop)->cycles());
+  f.add("errors", fan.errors);
+  f.add("refusable", (*loop)->refusable());
+  f.add("threads", (*loop)->solver().threads());
+  f.add("knots", cfg.solver.knots);
+  f.add("iterations", iterations);
+  f.add("tau_ms", lag * 1e3, 1);
+  f.add("estimate_lag", estimate_lag);
+  f.add("solve_ms_p50", median(fan.solve_ms), 1);
+  f.add("derivatives_ms_p50", median(fan.deriv_ms), 1);
+  f.add("backward_ms_p50", median(fan.back_ms), 1);
+  f.add("linesearch_ms_p50", median(fan.ls_ms), 1);
+  f.add("lag_ms_p50", median(fan.lag_ms), 1);
+  std::fprintf(stderr, "%s",
+               f.expand("hrp2-mpc: {cycles} cycles; median per cycle (after the first): solve {solve_ms_p50} ms = "
+                        "derivatives {derivatives_ms_p50} + backward {backward_ms_p50} + line search "
+                        "{linesearch_ms_p50} ms; measured lag median {lag_ms_p50} ms\n")
+                   .c_str());
   const Status robot_end = robot.finish(stderr);
+  f.add("run_ok", run.ok());
+  f.add("robot_ok", robot_end.ok());
+  robot.summarize(f);
+  std::printf("%s\n", f.line("MPCSUMMARY").c_str());
+  std::fflush(stdout);
   if (!run) return fail(run.error().message, 1);
   if (!robot_end) return fail(robot_end.error().message, 1);
   return fan.errors > 0 ? 1 : 0;

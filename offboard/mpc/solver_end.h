@@ -21,6 +21,7 @@
 #include "policy/link.h"
 #include "rt/core/error.h"
 #include "rt/core/registry.h"
+#include "rt/core/summary_line.h"
 
 namespace hrp2::mpc {
 
@@ -42,6 +43,9 @@ class SolverEnd {
   // After the loop: stops what start() started, writes its summary lines to
   // `out`, and returns an error when the robot's run failed (a fall, a fault).
   virtual Status finish(std::FILE* out) = 0;
+  // After finish(): the link's numbers for hrp2-mpc's MPCSUMMARY line
+  // (inprocess: the robot's RTSUMMARY fields and ground truth, prefixed robot_).
+  virtual void summarize(rt::SummaryFields& f) const { (void)f; }
   // What the link also reports of each cycle, if anything (dds: the solver's
   // status for observers such as hrp2-view, offboard/mpc/status_publisher.h).
   virtual CycleObserver* observer() { return nullptr; }

@@ -47,6 +47,7 @@ class DdsSolverEnd final : public SolverEnd {
                  spec_.c_str());
     return Status::Ok();
   }
+  void summarize(rt::SummaryFields& f) const override { f.add("policies_sent", link_->policiesSent()); }
 
  private:
   std::unique_ptr<dds::DdsSolverLink> link_;

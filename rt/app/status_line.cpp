@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "hal/robot_description.h"
+#include "rt/runtime/runtime_summary.h"
 
 namespace hrp2::rt {
 
@@ -84,59 +85,8 @@ std::string statusLine(const RuntimeStatus& s, const policy::RejectCounters* rej
 
 std::string exitSummary(const RuntimeStatus& s, const policy::RejectCounters* rejects, double rate_hz,
                         double seconds) {
-  char buf[4096];
-  std::snprintf(
-      buf, sizeof buf,
-      "hrp2-rt summary: %.1f s at %.0f Hz, %llu ticks, %llu overruns (%llu missed periods)\n"
-      "  wakeup latency us: min %.1f mean %.1f p50 %.0f p99 %.0f p99.9 %.0f max %.1f\n"
-      "  tick compute us:   min %.1f mean %.1f p50 %.0f p99 %.0f p99.9 %.0f max %.1f\n"
-      "  mode %s, last trip %s, trips stale=%llu exhausted=%llu peer-lost=%llu fault=%llu, dampings=%llu, "
-      "rearms=%llu\n"
-      "  automatic resumes %llu (refused %llu; the last %.3f rad off the plan), fallbacks %llu (--fallback=%s), outage: %llu "
-      "states and %llu policies lost\n"
-      "  policies accepted %llu, rejected %s, spliced %llu, max lag %.1f ms\n"
-      "  RT allocations %s, RT page faults after warm-up minor=%ld major=%ld, telemetry dropped %llu, "
-      "clamped ticks %llu\n"
-      "  estimator: touchdowns %llu, yaw slips %llu (the feet turned on the floor), ticks with no foot anchoring "
-      "%llu, without IMU %llu, without F/T %llu\n"
-      "RTSUMMARY ticks=%llu overruns=%llu wake_p50_us=%.0f wake_p99_us=%.0f wake_p999_us=%.0f wake_max_us=%.1f "
-      "tick_p50_us=%.0f tick_p99_us=%.0f tick_p999_us=%.0f tick_max_us=%.1f allocs=%lld minflt=%ld majflt=%ld "
-      "accepted=%llu rejected=%llu wake_count=%llu tick_count=%llu missed=%llu mode=%s resumes=%llu "
-      "resume_refused=%llu fallbacks=%llu dampings=%llu fallback=%s yaw_slips=%llu\n",
-      seconds, rate_hz, static_cast<unsigned long long>(s.loop.ticks), static_cast<unsigned long long>(s.loop.overruns),
-      static_cast<unsigned long long>(s.loop.missed_periods), s.wakeup.min_us, s.wakeup.mean_us, s.wakeup.p50_us,
-      s.wakeup.p99_us, s.wakeup.p999_us, s.wakeup.max_us, s.duration.min_us, s.duration.mean_us, s.duration.p50_us,
-      s.duration.p99_us, s.duration.p999_us, s.duration.max_us, policy::toString(s.mode).data(), toString(s.last_trip),
-      static_cast<unsigned long long>(s.watchdog.trips_stale), static_cast<unsigned long long>(s.watchdog.trips_exhausted),
-      static_cast<unsigned long long>(s.watchdog.trips_peer_lost), static_cast<unsigned long long>(s.watchdog.trips_fault),
-      static_cast<unsigned long long>(s.watchdog.dampings), static_cast<unsigned long long>(s.watchdog.rearms),
-      static_cast<unsigned long long>(s.watchdog.resumes), static_cast<unsigned long long>(s.watchdog.resumes_refused),
-      s.watchdog.last_resume_joint_gap_rad, static_cast<unsigned long long>(s.watchdog.fallbacks), toString(s.fallback).data(),
-      static_cast<unsigned long long>(s.outage_states_lost), static_cast<unsigned long long>(s.outage_policies_lost),
-      static_cast<unsigned long long>(s.receiver.accepted), rejectsText(rejects).c_str(),
-      static_cast<unsigned long long>(s.receiver.spliced), static_cast<double>(s.receiver.max_lag_ns) * 1e-6,
-      s.allocations_measured ? std::to_string(s.rt_allocations).c_str() : "unmeasured",
-      s.loop.minor_faults_after_warmup, s.loop.major_faults_after_warmup,
-      static_cast<unsigned long long>(s.telemetry_dropped), static_cast<unsigned long long>(s.clamped_ticks),
-      static_cast<unsigned long long>(s.est_touchdowns), static_cast<unsigned long long>(s.est_yaw_slips),
-      static_cast<unsigned long long>(s.est_no_anchor), static_cast<unsigned long long>(s.est_without_imu),
-      static_cast<unsigned long long>(s.est_without_ft), static_cast<unsigned long long>(s.loop.ticks), static_cast<unsigned long long>(s.loop.overruns), s.wakeup.p50_us,
-      s.wakeup.p99_us, s.wakeup.p999_us, s.wakeup.max_us, s.duration.p50_us, s.duration.p99_us, s.duration.p999_us,
-      s.duration.max_us, s.allocations_measured ? static_cast<long long>(s.rt_allocations) : -1LL,
-      s.loop.minor_faults_after_warmup, s.loop.major_faults_after_warmup,
-      static_cast<unsigned long long>(s.receiver.accepted), static_cast<unsigned long long>(s.receiver.rejected),
-      static_cast<unsigned long long>(s.wakeup.count), static_cast<unsigned long long>(s.duration.count),
-      static_cast<unsigned long long>(s.loop.missed_periods), policy::toString(s.mode).data(),
-      static_cast<unsigned long long>(s.watchdog.resumes), static_cast<unsigned long long>(s.watchdog.resumes_refused),
-      static_cast<unsigned long long>(s.watchdog.fallbacks), static_cast<unsigned long long>(s.watchdog.dampings),
-      toString(s.fallback).data(), static_cast<unsigned long long>(s.est_yaw_slips));
-  std::string out = buf;
-  if (s.hal_state == hal::Lifecycle::kError) {
-    out += "  HAL fault: joint " + std::to_string(s.hal_fault.joint) + " (" +
-           (s.hal_fault.joint >= 0 ? std::string(hal::joint(s.hal_fault.joint).name) : "-") +
-           "), cause " + std::string(hal::toString(s.hal_fault.cause)) + ": " + s.hal_fault.detail + "\n";
-  }
-  return out;
+  const SummaryFields f = runtimeSummary(s, rejects, rate_hz, seconds);
+  return humanSummary(f, s) + f.line("RTSUMMARY") + "\n";
 }
 
 }  // namespace hrp2::rt

@@ -13,7 +13,8 @@ namespace hrp2::rt {
 
 std::string statusLine(const RuntimeStatus& s, const policy::RejectCounters* rejects);
 std::string rejectsText(const policy::RejectCounters* rejects);  // "none" or "stale=2 non-finite=1"
-// Multi-line summary; ends with a machine-readable "RTSUMMARY key=value ..." line.
+// The human summary, then the machine-readable "RTSUMMARY key=value ..." line
+// (rt/runtime/runtime_summary.h: both from one list of fields).
 std::string exitSummary(const RuntimeStatus& s, const policy::RejectCounters* rejects, double rate_hz,
                         double seconds);
 

@@ -8,6 +8,7 @@ add_library(hrp2_rtcore
   periodic_loop.cpp
   alloc_guard.cpp
   spec_args.cpp
+  summary_line.cpp
   input_file.cpp)
 target_include_directories(hrp2_rtcore PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hrp2_rtcore PUBLIC Threads::Threads)

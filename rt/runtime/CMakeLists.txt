@@ -10,6 +10,7 @@ add_library(hrp2_runtime
   policy_receiver.cpp
   state_publisher.cpp
   runtime.cpp
+  runtime_summary.cpp
   policy_sources.cpp
   lockstep_cadence.cpp)
 target_include_directories(hrp2_runtime PUBLIC ${PROJECT_SOURCE_DIR})

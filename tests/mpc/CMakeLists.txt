@@ -29,3 +29,7 @@ add_test(NAME hrp2_mpc_bad_target COMMAND hrp2-mpc --target right_hand=0.3,-0.3)
 set_tests_properties(hrp2_mpc_bad_target PROPERTIES LABELS mpc PASS_REGULAR_EXPRESSION "--target 'right_hand=0.3,-0.3': the position is not three numbers")
 add_test(NAME hrp2_mpc_bad_gains COMMAND hrp2-mpc --gains /nonexistent/gains.yaml)
 set_tests_properties(hrp2_mpc_bad_gains PROPERTIES LABELS mpc PASS_REGULAR_EXPRESSION "gains file /nonexistent/gains.yaml: cannot be read")
+# hrp2-mpc's last line: MPCSUMMARY, with the in-process robot's fields (a short run).
+add_test(NAME hrp2_mpc_summary_line COMMAND hrp2-mpc --duration 0.1 --threads 2 --status off)
+set_tests_properties(hrp2_mpc_summary_line PROPERTIES LABELS mpc TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "\nMPCSUMMARY task=whole_body_reaching link=inprocess cycles=[1-9][0-9]* errors=0 .* run_ok=1 robot_ok=1 robot_ticks=20 .*robot_fell=0 ")

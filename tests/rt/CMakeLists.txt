@@ -1,4 +1,4 @@
 hrp2_add_gtest(rt_primitives_test
-  SOURCES triple_buffer_test.cpp spsc_ring_test.cpp latency_histogram_test.cpp spec_args_test.cpp
+  SOURCES triple_buffer_test.cpp spsc_ring_test.cpp latency_histogram_test.cpp spec_args_test.cpp summary_line_test.cpp
   LIBS hrp2_rtcore
   LABEL rt)

@@ -32,6 +32,7 @@ grep -q 'RTSUMMARY.*allocs=0 minflt=0 majflt=0' "$dir/rt.txt" || fail "RT alloca
 grep -q 'RTSUMMARY.*mode=fault' "$dir/rt.txt" && fail "the runtime ended in fault mode"
 grep -q 'attached' "$dir/sim_err.txt" || fail "hrp2-sim never saw hrp2-rt attach"
 grep -q 'hrp2-sim summary:.* fell 0' "$dir/sim.txt" || fail "hrp2-sim's summary does not say the robot stayed up"
+tail -n 1 "$dir/sim.txt" | grep -qE '^SIMSUMMARY seconds=[0-9.]+ steps=[1-9][0-9]* .*fell=0 ' || fail "hrp2-sim's last line is not its SIMSUMMARY"
 [ -e "/dev/shm$name" ] && fail "hrp2-sim left its shared memory behind"
 awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
          { rows++; if ($c["base_z"] < 0.60 || $c["fell"] == 1) bad++ ; t = $c["t"] }

@@ -7,19 +7,23 @@
 // mode, serving the region instead of an in-process runtime), writes the
 // ground truth, and from this main thread: acknowledges the runtime's reset
 // requests, reports when a runtime attaches or leaves, prints a status line,
-// and on SIGINT/SIGTERM or --duration stops and prints a summary. Lockstep
+// and on SIGINT/SIGTERM or --duration stops and prints a summary, ending in
+// the machine-readable SIMSUMMARY line (README "Binaries and their flags"). Lockstep
 // runs keep the plant inside hrp2-rt (--hal=sim), where a run is
 // deterministic. Exit codes: 0 done, 2 bad flags, 3 could not start.
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <memory>
+#include <numbers>
 #include <string>
 
 #include "drivers/sim/sim_backend.h"
 #include "drivers/simlink/shared_region.h"
 #include "rt/core/clock.h"
+#include "rt/core/summary_line.h"
 
 namespace {
 
@@ -100,9 +104,25 @@ int main(int argc, char** argv) {
   const sim::GroundTruthSummary s = backend->groundTruthSummary();
   const unsigned long long steps = backend->physicsSteps(), overruns = backend->physicsOverruns();
   backend.reset();  // stops the physics thread before the region goes
-  std::printf("hrp2-sim summary: %.1f s of plant time, %llu physics steps, %llu late by more than a step, "
-              "fell %d, min base z %.3f m, max foot slip %.2f cm, ground-truth samples %llu (dropped %llu)\n",
-              s.last_t, steps, overruns, s.fell ? 1 : 0, s.min_base_z, s.max_foot_slip * 100.0,
-              static_cast<unsigned long long>(s.samples), static_cast<unsigned long long>(s.dropped));
+  const sim::SimConfig::Push& push = cfg->push;
+  rt::SummaryFields f;
+  f.add("seconds", s.last_t, 3);  // plant time
+  f.add("steps", steps);
+  f.add("late_steps", overruns);  // late by more than a step
+  f.add("fell", s.fell);
+  f.add("min_base_z_m", s.samples > 0 ? s.min_base_z : 0.0, 3);
+  f.add("max_tilt_deg", s.max_tilt_rad * 180.0 / std::numbers::pi, 2);
+  f.add("max_foot_slip_cm", s.max_foot_slip * 100.0, 2);
+  f.add("max_base_drift_cm", s.max_base_xy_drift * 100.0, 2);
+  f.add("samples", s.samples);
+  f.add("dropped", s.dropped);
+  f.add("push_n", push.active() ? std::hypot(push.force_n[0], push.force_n[1], push.force_n[2]) : 0.0, 1);
+  f.add("push_applied", push.active() && s.last_t >= push.t_s + push.duration_s);
+  f.add("resets", resets);
+  std::printf("%s", f.expand("hrp2-sim summary: {seconds} s of plant time, {steps} physics steps, {late_steps} late by more "
+                             "than a step, fell {fell}, min base z {min_base_z_m} m, max foot slip {max_foot_slip_cm} cm, "
+                             "ground-truth samples {samples} (dropped {dropped})\n")
+                        .c_str());
+  std::printf("%s\n", f.line("SIMSUMMARY").c_str());
   return 0;
 }

@@ -20,9 +20,10 @@
 #include <cstdio>
 #include <fstream>
 #include <optional>
-#include <regex>
+#include <iterator>
 #include <string>
 
+#include "rt/core/summary_line.h"
 #include "tests/hil/eval/estimator_metrics.h"
 #include "tests/hil/eval/hil_metrics.h"
 #include "tests/hil/eval/outage_metrics.h"
@@ -36,14 +37,18 @@ long readOverruns(const std::string& path, std::string* err) {
     *err = path + ": cannot open";
     return -1;
   }
-  std::string line;
-  const std::regex re(R"(RTSUMMARY .*overruns=([0-9]+))");
-  std::smatch m;
-  while (std::getline(in, line)) {
-    if (std::regex_search(line, m, re)) return std::stol(m[1].str());
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto line = hrp2::rt::SummaryLine::find(text, "RTSUMMARY");
+  if (!line) {
+    *err = path + ": " + line.error().message + " (did hrp2-rt finish?)";
+    return -1;
   }
-  *err = path + ": no RTSUMMARY line (did hrp2-rt finish?)";
-  return -1;
+  auto overruns = line->integer("overruns");
+  if (!overruns) {
+    *err = path + ": " + overruns.error().message;
+    return -1;
+  }
+  return static_cast<long>(*overruns);
 }
 
 }  // namespace
