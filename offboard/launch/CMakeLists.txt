@@ -8,7 +8,6 @@ add_library(hrp2_launch
   child_process.cpp
   domain_lease.cpp
   solver_clock.cpp
-  summary_line.cpp
   run_plan.cpp
   run_once.cpp
   identify.cpp

@@ -12,7 +12,6 @@
 #include "offboard/csv/csv_table.h"
 #include "offboard/launch/identify.h"
 #include "offboard/launch/run_once.h"
-#include "offboard/launch/summary_line.h"
 #include "offboard/scenario/scenario_flags.h"
 
 namespace hrp2::launch {
@@ -218,9 +217,9 @@ int runMainJob(const MainJobArgs& a, const Binaries& bin) {
   std::fputs(o->verdict.report.c_str(), log);
 
   // Whether the solver kept up on this machine, from the summaries' numbers.
-  const Summary& rt = o->rt_summary;
+  const rt::SummaryLine& rt = o->rt_summary;
   auto n = [&](const char* k) {
-    auto v = summaryNumber(rt, k);
+    auto v = rt.number(k);
     return v ? *v : 0.0;
   };
   std::fprintf(log, "solver: median iteration %.1f ms on %u cores; policy lag p50 %.1f ms (the paper: ~120 ms, 50 ms per "
@@ -238,9 +237,10 @@ int runMainJob(const MainJobArgs& a, const Binaries& bin) {
   }
   if (n("rejected") > 0) {
     std::string why;
-    for (const auto& [k, v] : rt)
-      if (k.rfind("rejected_", 0) == 0 && v != "0") why += (why.empty() ? "" : " ") + k.substr(9) + "=" + v;
-    std::fprintf(log, "  some policies were refused by the robot: %s\n", why.empty() ? rt.at("rejected").c_str() : why.c_str());
+    const rt::SummaryLine by_reason = rt.withPrefix("rejected_");
+    for (const auto& [k, v] : by_reason.items())
+      if (v != "0") why += (why.empty() ? "" : " ") + k + "=" + v;
+    std::fprintf(log, "  some policies were refused by the robot: %s\n", why.c_str());
     behind = true;
   }
   if (!behind) std::fprintf(log, "  the solver kept up: no watchdog trip, no refused policy\n");

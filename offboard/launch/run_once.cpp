@@ -15,7 +15,6 @@
 #include "offboard/csv/csv_table.h"
 #include "offboard/launch/domain_lease.h"
 #include "offboard/launch/solver_clock.h"
-#include "offboard/launch/summary_line.h"
 #include "offboard/scenario/scenario_flags.h"
 
 namespace hrp2::launch {
@@ -84,6 +83,11 @@ class FaultTimer {
   std::thread thread_;
 };
 
+std::string textOf(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
 std::vector<std::string> linesOf(const std::string& path) {
   std::vector<std::string> out;
   std::ifstream in(path);
@@ -128,8 +132,8 @@ Expected<RunOutcome> judgeRunDir(const Plan& plan, const std::string& out, bool 
                                  const std::string& ends) {
   RunOutcome o;
   o.ends = ends;
-  auto summary = readSummaryLine(out + "/rt.txt", "RTSUMMARY");
-  if (!summary) return makeError(summary.error().message + (ends.empty() ? "" : " (" + ends + ")"));
+  auto summary = rt::SummaryLine::find(textOf(out + "/rt.txt"), "RTSUMMARY");
+  if (!summary) return makeError(out + "/rt.txt: " + summary.error().message + (ends.empty() ? "" : " (" + ends + ")"));
   o.rt_summary = *summary;
   auto gt = csv::CsvTable::read(out + "/gt.csv");
   if (!gt) return gt.error();
@@ -142,7 +146,7 @@ Expected<RunOutcome> judgeRunDir(const Plan& plan, const std::string& out, bool 
   logs.mpc = &mpc_log.value();
   logs.rt = &rt_log.value();
   for (const auto& t : plan.targets) logs.targets.push_back(judge::TargetPoint{t.t, t.name, t.p});
-  auto overruns = summaryNumber(o.rt_summary, "overruns");
+  auto overruns = o.rt_summary.integer("overruns");
   if (!overruns) return makeError(out + "/rt.txt: " + overruns.error().message);
   auto v = judge::judgeRun(logs, static_cast<long>(*overruns), plan.judge);
   if (!v) return makeError(out + ": " + v.error().message);

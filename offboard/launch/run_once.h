@@ -6,7 +6,7 @@
 // wait for hrp2-rt (the run ends when the robot's runtime does, or on
 // SIGINT/SIGTERM, which it forwards), the orderly stop of the others, the
 // children's ends reported, the machine-readable summaries read
-// (summary_line.h) and the verdict (offboard/judge) printed with its RESULT
+// (rt/core/summary_line.h) and the verdict (offboard/judge) printed with its RESULT
 // lines. A run that fails its criteria is a result; a run that could not
 // run (a process that did not start or exited with an error) is an Error.
 #pragma once
@@ -20,12 +20,13 @@
 
 #include "offboard/judge/verdict.h"
 #include "offboard/launch/run_plan.h"
+#include "rt/core/summary_line.h"
 
 namespace hrp2::launch {
 
 struct RunOutcome {
   judge::Verdict verdict;
-  std::map<std::string, std::string> rt_summary;  // hrp2-rt's RTSUMMARY keys
+  rt::SummaryLine rt_summary;                     // hrp2-rt's RTSUMMARY
   std::string ends;                               // every child's end ("hrp2-rt: exit 0, ...")
   bool interrupted = false;                       // SIGINT/SIGTERM ended it early
   std::vector<std::string> fault_log;             // what the fault timer did, when

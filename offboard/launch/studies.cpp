@@ -11,7 +11,7 @@
 #include "offboard/launch/identify.h"
 #include "offboard/launch/run_matrix.h"
 #include "offboard/launch/run_once.h"
-#include "offboard/launch/summary_line.h"
+#include "rt/core/summary_line.h"
 #include "offboard/scenario/scenario_flags.h"
 
 namespace hrp2::launch {
@@ -174,9 +174,12 @@ class Studies {
             continue;
           }
           gains = *g;
-          auto id = readSummaryLine(a_.out + "/identify_" + slug + "/flow.txt", "RESULT identify");
+          std::ifstream flow(a_.out + "/identify_" + slug + "/flow.txt");
+          auto id = rt::SummaryLine::find(std::string(std::istreambuf_iterator<char>(flow), {}), "RESULT identify");
           if (id) {
-            idcell = "gains max " + id->operator[]("gains_max_error_pct") + " %, mass " + id->operator[]("mass_error_pct") + " %";
+            auto gmax = id->text("gains_max_error_pct");
+            auto mass = id->text("mass_error_pct");
+            if (gmax && mass) idcell = "gains max " + *gmax + " %, mass " + *mass + " %";
           }
         }
         std::string row = std::string("| ") + p.label + " | " + (ident ? "identified" : "nominal") + " |";
@@ -245,10 +248,10 @@ class Studies {
         if (v.pass) ++c.passed;
         c.hand = std::max(c.hand, v.metrics.hand_error_cm);
         c.feet = std::max(c.feet, v.metrics.foot_slip_cm);
-        auto clamped = summaryNumber(r.outcome->rt_summary, "clamped_ticks");
+        auto clamped = r.outcome->rt_summary.integer("clamped_ticks");
         const double ratio = v.jumps && v.jumps->other_mean_mrad > 0 ? v.jumps->switch_mean_mrad / v.jumps->other_mean_mrad : 0;
         md << " " << (v.pass ? "pass " : "FAIL ") << fixed(v.metrics.hand_error_cm, 2) << " / " << fixed(v.metrics.foot_slip_cm, 2)
-           << " / " << (clamped ? formatNumber(clamped.value()) : "-") << " / " << fixed(ratio, 1) << " |";
+           << " / " << (clamped ? std::to_string(clamped.value()) : "-") << " / " << fixed(ratio, 1) << " |";
       }
       md << "\n";
       md.flush();
