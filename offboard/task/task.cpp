@@ -63,8 +63,10 @@ void Task::start(const mjModel* m, mjData* d, double t0, const double* u_hold) {
       const TermSpec& ts = rt::at(spec_.terms, i);
       cost::TermParams& p = ph.term(i);
       const bool from_file = !ts.reference_values.empty() && ts.reference == "values";
-      if (!from_file && ts.type != "control") f_->term(i).captureInitial(m, d, p);
-      if (ts.type == "control" && ts.reference == "holding" && u_hold != nullptr) p.ref.assign(u_hold, u_hold + nu_);
+      if (!from_file) f_->term(i).captureInitial(m, d, p);
+      // A term on the controls (control) may start from the holding controls.
+      if (f_->term(i).needsControls() && ts.reference == "holding" && u_hold != nullptr)
+        p.ref.assign(u_hold, u_hold + nu_);
     }
   }
   // Rate-limited targets start from where their site is.

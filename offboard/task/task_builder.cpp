@@ -1,12 +1,11 @@
-// offboard/task/task_builder.cpp — names to ids, specs to terms and phases.
+// offboard/task/task_builder.cpp — names to ids, specs to terms (by their types) and phases.
 #include "offboard/task/task_builder.h"
 
 #include <algorithm>
-#include <cmath>
+#include <limits>
 
-#include "offboard/cost/capture_point_term.h"
-#include "offboard/cost/frame_terms.h"
-#include "offboard/cost/joint_terms.h"
+#include "offboard/task/term_builder.h"
+#include "offboard/task/term_types.h"
 
 namespace hrp2::task {
 namespace {
@@ -23,96 +22,14 @@ int actuatorOfJoint(const mjModel* m, const std::string& joint) {
   return -1;
 }
 
-Expected<int> siteId(const mjModel* m, const TermSpec& t, const std::string& name, const char* field) {
-  const int id = mj_name2id(m, mjOBJ_SITE, name.c_str());
-  if (id < 0) return t.at(field).error("term '" + t.name + "', field '" + field + "'", "no site named '" + name + "' in the model");
-  return id;
-}
-
-Expected<std::vector<int>> jointIds(const mjModel* m, const TermSpec& t) {
-  std::vector<int> ids;
-  if (t.joints.empty()) {
-    for (int j = 0; j < m->njnt; ++j)
-      if (m->jnt_type[j] == mjJNT_HINGE || m->jnt_type[j] == mjJNT_SLIDE) ids.push_back(j);
-    return ids;
-  }
-  for (const auto& n : t.joints) {
-    const int j = mj_name2id(m, mjOBJ_JOINT, n.c_str());
-    if (j < 0) return t.at("joints").error("term '" + t.name + "', field 'joints'", "no joint named '" + n + "' in the model");
-    if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE)
-      return t.at("joints").error("term '" + t.name + "', field 'joints'", "joint '" + n + "' is not a hinge or slide");
-    ids.push_back(j);
-  }
-  return ids;
-}
-
-Expected<std::unique_ptr<cost::Term>> buildTerm(const TermSpec& t, const mjModel* m, int nu) {
-  cost::Norm norm;
-  norm.kind = t.norm.type;
-  norm.p = t.norm.p;
-  std::unique_ptr<cost::Term> term;
-  if (t.type == "site_position") {
-    auto s = siteId(m, t, t.site, "site");
-    if (!s) return s.error();
-    term = std::make_unique<cost::SitePositionTerm>(t.name, m, *s, norm);
-  } else if (t.type == "site_placement") {
-    auto s = siteId(m, t, t.site, "site");
-    if (!s) return s.error();
-    term = std::make_unique<cost::SitePlacementTerm>(t.name, m, *s, t.orientation_scale, norm);
-  } else if (t.type == "upright") {
-    if (!t.site.empty()) {
-      auto s = siteId(m, t, t.site, "site");
-      if (!s) return s.error();
-      term = std::make_unique<cost::UprightTerm>(t.name, m, mjOBJ_SITE, *s, norm);
-    } else {
-      const int b = mj_name2id(m, mjOBJ_BODY, t.body.c_str());
-      if (b < 0) return t.at("body").error("term '" + t.name + "', field 'body'", "no body named '" + t.body + "' in the model");
-      term = std::make_unique<cost::UprightTerm>(t.name, m, mjOBJ_BODY, b, norm);
-    }
-  } else if (t.type == "capture_point") {
-    int body = -1;
-    if (!t.body.empty()) {
-      body = mj_name2id(m, mjOBJ_BODY, t.body.c_str());
-      if (body < 0) return t.at("body").error("term '" + t.name + "', field 'body'", "no body named '" + t.body + "' in the model");
-    } else {
-      for (int j = 0; j < m->njnt && body < 0; ++j)
-        if (m->jnt_type[j] == mjJNT_FREE) body = m->jnt_bodyid[j];
-      if (body < 0) return t.where.error("term '" + t.name + "', field 'body'", "the model has no free joint; name the robot's root body");
-    }
-    std::vector<int> sites;
-    for (const auto& n : t.support) {
-      auto s = siteId(m, t, n, "support");
-      if (!s) return s.error();
-      sites.push_back(*s);
-    }
-    double omega = 0;
-    if (t.com_height > 0) {
-      const double g = std::sqrt(m->opt.gravity[0] * m->opt.gravity[0] + m->opt.gravity[1] * m->opt.gravity[1] +
-                                 m->opt.gravity[2] * m->opt.gravity[2]);
-      omega = std::sqrt(g / t.com_height);
-    }
-    term = std::make_unique<cost::CapturePointTerm>(t.name, m, body, sites, omega, norm);
-  } else if (t.type == "joint_velocity" || t.type == "posture") {
-    auto j = jointIds(m, t);
-    if (!j) return j.error();
-    if (t.type == "posture" && t.reference == "values" && t.reference_values.size() != j->size())
-      return t.at("reference").error("term '" + t.name + "', field 'reference'",
-                                     "has " + std::to_string(t.reference_values.size()) + " values for " +
-                                         std::to_string(j->size()) + " joints");
-    if (t.type == "joint_velocity")
-      term = std::make_unique<cost::JointVelocityTerm>(t.name, m, *j, norm);
-    else
-      term = std::make_unique<cost::PostureTerm>(t.name, m, *j, norm);
-  } else if (t.type == "control") {
-    if (t.reference == "values" && static_cast<int>(t.reference_values.size()) != nu)
-      return t.at("reference").error("term '" + t.name + "', field 'reference'",
-                                     "has " + std::to_string(t.reference_values.size()) + " values for " +
-                                         std::to_string(nu) + " controls");
-    term = std::make_unique<cost::ControlTerm>(t.name, 2 * m->nv + m->na, nu, norm);
-  } else {
+// The term's type builds it (term_types.h); the target's alias is common.
+BuiltTerm buildTerm(const TermTypes& types, const TermSpec& t, const mjModel* m, int nu) {
+  const TermType* type = types.find(t.type);
+  if (type == nullptr || !type->build)
     return t.where.error("term '" + t.name + "', field 'type'", "unknown type '" + t.type + "'");
-  }
-  if (!t.target_name.empty()) term->setTargetName(t.target_name);
+  auto term = type->build(TermBuilder(t, m, nu));
+  if (!term) return term.error();
+  if (!t.target_name.empty()) (*term)->setTargetName(t.target_name);
   return term;
 }
 
@@ -149,10 +66,14 @@ Expected<solver::ControlMap> buildControls(const TaskSpec& spec, const mjModel* 
 }
 
 Expected<std::unique_ptr<Task>> buildTask(const TaskSpec& spec, const mjModel* m, int nu) {
+  return buildTask(spec, m, nu, TermTypes::shipped());
+}
+
+Expected<std::unique_ptr<Task>> buildTask(const TaskSpec& spec, const mjModel* m, int nu, const TermTypes& types) {
   auto f = std::make_unique<cost::CostFunction>(m, nu);
   std::vector<cost::TermParams> base;
   for (const auto& ts : spec.terms) {
-    auto t = buildTerm(ts, m, nu);
+    auto t = buildTerm(types, ts, m, nu);
     if (!t) return t.error();
     cost::TermParams p;
     p.weight = ts.weight;

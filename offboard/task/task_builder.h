@@ -14,6 +14,7 @@
 #include "offboard/solver/control_map.h"
 #include "offboard/task/task.h"
 #include "offboard/task/task_spec.h"
+#include "offboard/task/term_types.h"
 
 namespace hrp2::task {
 
@@ -22,7 +23,9 @@ namespace hrp2::task {
 // Hold values are left at zero (see setHoldValues).
 Expected<solver::ControlMap> buildControls(const TaskSpec& spec, const mjModel* m);
 
-// The terms and phases of spec on m, for the solver's nu controls.
+// The terms and phases of spec on m, for the solver's nu controls; each
+// term built by its type in TermTypes::shipped() (term_types.h), or in `types`.
 Expected<std::unique_ptr<Task>> buildTask(const TaskSpec& spec, const mjModel* m, int nu);
+Expected<std::unique_ptr<Task>> buildTask(const TaskSpec& spec, const mjModel* m, int nu, const TermTypes& types);
 
 }  // namespace hrp2::task

@@ -4,6 +4,7 @@
 // for unknown keys (yaml_reader.h), so a typo is reported as what it is
 // instead of being silently ignored. yaml-cpp's own exceptions (syntax
 // errors) are caught at the top and turned into the same one-line form.
+// Which term types exist, the fields they read and require: term_types.h.
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -13,6 +14,7 @@
 #include <sstream>
 
 #include "offboard/task/task_spec.h"
+#include "offboard/task/term_types.h"
 #include "offboard/task/yaml_reader.h"
 #include "rt/core/input_file.h"
 
@@ -87,100 +89,47 @@ Status parseControls(const YamlReader& r, const YAML::Node& n, ControlsSpec& c) 
   return {};
 }
 
-const std::set<std::string> kTermTypes = {"site_position", "site_placement", "capture_point", "upright",
-                                          "joint_velocity", "posture", "control"};
-
-Status parseTerm(const YamlReader& r, const YAML::Node& n, TermSpec& t, int index) {
+// The common fields, then every registered field the mapping has (in
+// registration order), then what the term's type requires
+// (term_types.h): no term type is known here.
+Status parseTerm(const TermTypes& types, const YamlReader& r, const YAML::Node& n, TermSpec& t, int index) {
   const std::string f = "terms[" + std::to_string(index) + "]";
   t.where = r.ref(n);
   if (Status s = r.requireMap(n, f); !s) return s;
-  if (Status s = r.checkKeys(n, f,
-                             {"name", "type", "weight", "norm", "site", "body", "support", "joints", "target",
-                              "target_name", "orientation_scale", "com_height", "reference"});
-      !s)
-    return s;
+  if (Status s = r.checkKeys(n, f, types.keys()); !s) return s;
   for (const auto& kv : n) t.field_line[kv.first.Scalar()] = kv.first.Mark().line + 1;
-  if (!n["type"]) return r.err(n, f + ".type", "missing (one of site_position, site_placement, capture_point, "
-                                               "upright, joint_velocity, posture, control)");
-  if (Status s = r.oneOf(n["type"], f + ".type", kTermTypes, t.type); !s) return s;
+  if (!n["type"]) return r.err(n, f + ".type", "missing (one of " + types.list() + ")");
+  if (Status s = r.oneOf(n["type"], f + ".type", types.names(), t.type); !s) return s;
   if (!n["name"]) return r.err(n, f + ".name", "missing");
   if (Status s = r.string(n["name"], f + ".name", t.name); !s) return s;
-  auto field = [&](const char* k) { return "term '" + t.name + "', field '" + std::string(k) + "'"; };
-  if (!n["weight"]) return r.err(n, field("weight"), "missing");
-  if (Status s = r.nonNegative(n["weight"], field("weight"), t.weight); !s) return s;
+  const TermReader tr(r, n, t);
+  if (!n["weight"]) return r.err(n, tr.field("weight"), "missing");
+  if (Status s = r.nonNegative(n["weight"], tr.field("weight"), t.weight); !s) return s;
   if (const auto nn = n["norm"]) {
     if (nn.IsScalar()) {
-      if (Status s = r.oneOf(nn, field("norm"), {"quadratic", "smooth_l2"}, cost::parseNorm, t.norm.type); !s) return s;
+      if (Status s = r.oneOf(nn, tr.field("norm"), {"quadratic", "smooth_l2"}, cost::parseNorm, t.norm.type); !s)
+        return s;
     } else {
-      if (Status s = r.requireMap(nn, field("norm")); !s) return s;
-      if (Status s = r.checkKeys(nn, field("norm"), {"type", "p"}); !s) return s;
+      if (Status s = r.requireMap(nn, tr.field("norm")); !s) return s;
+      if (Status s = r.checkKeys(nn, tr.field("norm"), {"type", "p"}); !s) return s;
       if (nn["type"]) {
-        if (Status s = r.oneOf(nn["type"], field("norm.type"), {"quadratic", "smooth_l2"}, cost::parseNorm, t.norm.type);
+        if (Status s = r.oneOf(nn["type"], tr.field("norm.type"), {"quadratic", "smooth_l2"}, cost::parseNorm,
+                               t.norm.type);
             !s)
           return s;
       }
       if (nn["p"]) {
-        if (Status s = r.positive(nn["p"], field("norm.p"), t.norm.p); !s) return s;
+        if (Status s = r.positive(nn["p"], tr.field("norm.p"), t.norm.p); !s) return s;
       }
     }
   }
-  if (n["site"]) {
-    if (Status s = r.string(n["site"], field("site"), t.site); !s) return s;
-  }
-  if (n["body"]) {
-    if (Status s = r.string(n["body"], field("body"), t.body); !s) return s;
-  }
-  if (n["support"]) {
-    if (Status s = r.strings(n["support"], field("support"), t.support); !s) return s;
-  }
-  if (n["joints"]) {
-    if (n["joints"].IsScalar() && n["joints"].Scalar() == "all") {
-      t.joints.clear();
-    } else if (Status s = r.strings(n["joints"], field("joints"), t.joints); !s) {
-      return s;
+  for (const TermField& field : types.fields()) {
+    if (const auto v = n[field.key]) {
+      if (Status s = field.read(tr, v, t); !s) return s;
     }
   }
-  if (n["target"]) {
-    std::array<double, 3> p{};
-    if (Status s = r.point(n["target"], field("target"), p); !s) return s;
-    t.target = p;
-  }
-  if (n["target_name"]) {
-    if (Status s = r.string(n["target_name"], field("target_name"), t.target_name); !s) return s;
-  }
-  if (n["orientation_scale"]) {
-    if (Status s = r.nonNegative(n["orientation_scale"], field("orientation_scale"), t.orientation_scale); !s) return s;
-  }
-  if (n["com_height"]) {
-    if (Status s = r.positive(n["com_height"], field("com_height"), t.com_height); !s) return s;
-  }
-  if (const auto rn = n["reference"]) {
-    if (rn.IsSequence()) {
-      t.reference = "values";
-      if (Status s = r.numbers(rn, field("reference"), t.reference_values); !s) return s;
-    } else if (Status s = r.oneOf(rn, field("reference"), {"initial", "zero", "holding"}, t.reference); !s) {
-      return s;
-    }
-  }
-  // Fields each type needs.
-  auto need = [&](const std::string& v, const char* k) -> Status {
-    if (v.empty()) return r.err(n, field(k), "missing (required by type " + t.type + ")");
-    return {};
-  };
-  if (t.type == "site_position") {
-    if (Status s = need(t.site, "site"); !s) return s;
-    if (!t.target) return r.err(n, field("target"), "missing (required by type site_position)");
-  } else if (t.type == "site_placement") {
-    if (Status s = need(t.site, "site"); !s) return s;
-  } else if (t.type == "upright") {
-    if (t.site.empty() && t.body.empty()) return r.err(n, field("site"), "missing (upright needs a site or a body)");
-  } else if (t.type == "capture_point") {
-    if (t.support.empty()) return r.err(n, field("support"), "missing (the support sites, e.g. the soles)");
-  }
-  if (t.type == "posture" && t.reference != "initial" && t.reference != "values")
-    return r.err(n["reference"], field("reference"), "posture takes 'initial' or a list of joint positions");
-  if (t.type == "control" && t.reference == "initial")
-    t.reference = "zero";
+  const TermType* type = types.find(t.type);
+  if (type != nullptr && type->check) return type->check(tr, t);
   return {};
 }
 
@@ -228,7 +177,7 @@ Status parsePhase(const YamlReader& r, const YAML::Node& n, PhaseSpec& p, int in
   return {};
 }
 
-Expected<TaskSpec> parseRoot(const YamlReader& r, const YAML::Node& root) {
+Expected<TaskSpec> parseRoot(const TermTypes& types, const YamlReader& r, const YAML::Node& root) {
   TaskSpec t;
   t.file = r.file();
   if (!root.IsMap()) return r.err(root, "", "a task file is a mapping (task, model, horizon, terms, phases)");
@@ -274,7 +223,7 @@ Expected<TaskSpec> parseRoot(const YamlReader& r, const YAML::Node& root) {
   std::set<std::string> names;
   for (std::size_t i = 0; i < terms.size(); ++i) {
     TermSpec ts;
-    if (Status s = parseTerm(r, terms[i], ts, static_cast<int>(i)); !s) return s.error();
+    if (Status s = parseTerm(types, r, terms[i], ts, static_cast<int>(i)); !s) return s.error();
     if (!names.insert(ts.name).second) return r.err(terms[i]["name"], "terms[" + std::to_string(i) + "].name", "duplicate term name '" + ts.name + "'");
     t.terms.push_back(std::move(ts));
   }
@@ -299,6 +248,10 @@ Expected<TaskSpec> parseRoot(const YamlReader& r, const YAML::Node& root) {
 }  // namespace
 
 Expected<TaskSpec> parseTaskText(const std::string& yaml, const std::string& source) {
+  return parseTaskText(yaml, source, TermTypes::shipped());
+}
+
+Expected<TaskSpec> parseTaskText(const std::string& yaml, const std::string& source, const TermTypes& types) {
   const YamlReader r(source);
   if (yaml.size() > kMaxTaskFileBytes) {
     return makeError(source + ": " + std::to_string(yaml.size()) + " bytes: a task file is at most " +
@@ -306,14 +259,16 @@ Expected<TaskSpec> parseTaskText(const std::string& yaml, const std::string& sou
   }
   try {
     const YAML::Node root = YAML::Load(yaml);
-    return parseRoot(r, root);
+    return parseRoot(types, r, root);
   } catch (const YAML::Exception& e) {
     SourceRef where{source, e.mark.line >= 0 ? e.mark.line + 1 : 0};
     return where.error("", "YAML syntax: " + e.msg);
   }
 }
 
-Expected<TaskSpec> parseTaskFile(const std::string& path) {
+Expected<TaskSpec> parseTaskFile(const std::string& path) { return parseTaskFile(path, TermTypes::shipped()); }
+
+Expected<TaskSpec> parseTaskFile(const std::string& path, const TermTypes& types) {
   // A regular file of task size: not a FIFO or a device that never ends.
   if (Status st = rt::checkInputFile(path, kMaxTaskFileBytes); !st) {
     return makeError(path + ": cannot open the task file (" + st.error().message + ")");
@@ -322,7 +277,7 @@ Expected<TaskSpec> parseTaskFile(const std::string& path) {
   if (!in) return makeError(path + ": cannot open the task file");
   std::stringstream ss;
   ss << in.rdbuf();
-  return parseTaskText(ss.str(), path);
+  return parseTaskText(ss.str(), path, types);
 }
 
 }  // namespace hrp2::task

@@ -16,6 +16,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "offboard/cost/norm.h"
@@ -60,6 +61,10 @@ struct NormSpec {
   double p = 0.01;
 };
 
+// A field that a registered type adds (term_types.h), as its read stored it.
+using TermValue = std::variant<double, std::string, std::vector<double>, std::vector<std::string>>;
+
+// The fields of the shipped types are members; a type's own are in values.
 struct TermSpec {
   std::string name, type;
   double weight = 0;
@@ -73,9 +78,16 @@ struct TermSpec {
   double com_height = 0;             // capture_point: ω = sqrt(g / com_height) (0: measured at start)
   std::string reference = "initial"; // posture: initial | values; control: zero | holding | values
   std::vector<double> reference_values;
+  std::map<std::string, TermValue> values;  // fields added by a registered type, by key
   SourceRef where;
   std::map<std::string, int> field_line;  // for errors on individual fields
   SourceRef at(const std::string& field) const;
+  // values[key] when it holds a T, else null.
+  template <class T>
+  const T* value(const std::string& key) const {
+    const auto it = values.find(key);
+    return it == values.end() ? nullptr : std::get_if<T>(&it->second);
+  }
 };
 
 struct ConditionSpec {
@@ -113,8 +125,13 @@ struct TaskSpec {
   std::vector<PhaseSpec> phases;  // empty: one phase with the terms' own weights and targets
 };
 
+class TermTypes;  // term_types.h: the cost-term types a file may name
+
+// With the shipped term types (TermTypes::shipped()), or with `types`.
 Expected<TaskSpec> parseTaskFile(const std::string& path);
+Expected<TaskSpec> parseTaskFile(const std::string& path, const TermTypes& types);
 // `source` names the text in messages (a file name).
 Expected<TaskSpec> parseTaskText(const std::string& yaml, const std::string& source);
+Expected<TaskSpec> parseTaskText(const std::string& yaml, const std::string& source, const TermTypes& types);
 
 }  // namespace hrp2::task

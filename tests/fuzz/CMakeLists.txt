@@ -59,18 +59,14 @@ if(TARGET hrp2_can_vdrives)
 endif()
 
 # The task parser: the offboard library where it is built, else (the fuzz
-# tree) its source file and the scene/actuation names it parses
-# (model_variant.cpp, MuJoCo-free), which need only yaml-cpp.
+# tree, where MuJoCo is installed: make deps installs it) the parser with
+# the shipped term types and the cost terms they build, without the solver
+# (offboard/task/TaskSpec.cmake).
 if(TARGET hrp2_task)
   hrp2_fuzz_harness(task_yaml SOURCES fuzz_task_yaml.cpp LIBS hrp2_task)
-elseif(HRP2_FUZZ)
-  find_package(yaml-cpp REQUIRED)
-  add_library(hrp2_fuzz_task_parser STATIC ${PROJECT_SOURCE_DIR}/offboard/task/task_parser.cpp
-              ${PROJECT_SOURCE_DIR}/offboard/task/yaml_reader.cpp
-              ${PROJECT_SOURCE_DIR}/offboard/model/model_variant.cpp)
-  target_include_directories(hrp2_fuzz_task_parser PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(hrp2_fuzz_task_parser PUBLIC hrp2_rtcore PRIVATE yaml-cpp)
-  hrp2_fuzz_harness(task_yaml SOURCES fuzz_task_yaml.cpp LIBS hrp2_fuzz_task_parser hrp2_policy)
+elseif(HRP2_FUZZ AND TARGET hrp2_model)
+  include(${PROJECT_SOURCE_DIR}/offboard/task/TaskSpec.cmake)
+  hrp2_fuzz_harness(task_yaml SOURCES fuzz_task_yaml.cpp LIBS hrp2_task_spec hrp2_policy)
 endif()
 
 # The spec parsers; --sim= where the simulator's settings parser is built

@@ -29,6 +29,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     HRP2_FUZZ_REQUIRE(std::isfinite(term.orientation_scale) && std::isfinite(term.com_height));
     if (term.target) HRP2_FUZZ_REQUIRE(fuzz::allFinite(*term.target));
     HRP2_FUZZ_REQUIRE(fuzz::allFinite(term.reference_values));
+    for (const auto& [key, v] : term.values) {
+      if (const auto* x = std::get_if<double>(&v)) HRP2_FUZZ_REQUIRE(std::isfinite(*x));
+      if (const auto* xs = std::get_if<std::vector<double>>(&v)) HRP2_FUZZ_REQUIRE(fuzz::allFinite(*xs));
+    }
   }
   for (const auto& ph : t->phases) {
     // A phase without `duration` lasts forever (infinity is the default, not an input).

@@ -8,9 +8,8 @@
 #include <limits>
 
 #include "offboard/cost/frame_terms.h"
-#include "offboard/solver/holding_controls.h"
-#include "offboard/solver/ilqr.h"
 #include "offboard/task/task_builder.h"
+#include "solve_task.h"
 #include "test_models.h"
 
 namespace hrp2::task {
@@ -253,21 +252,7 @@ TEST(TaskBuild, TheToyTaskIsSolvable) {
   ASSERT_TRUE(controls);
   auto task = buildTask(*spec, m, controls->nu());
   ASSERT_TRUE(task);
-  std::vector<double> u(static_cast<std::size_t>(controls->nu()));
-  ASSERT_TRUE(solver::holdingControls(m, d, *controls, u.data()));
-  mj_forward(m, d);
-  (*task)->start(m, d, 0.0, u.data());
-  solver::IlqrSettings s;
-  s.knots = spec->knots;
-  s.threads = 2;
-  auto ilqr = solver::Ilqr::create(m, *controls, **task, s);
-  ASSERT_TRUE(ilqr) << ilqr.error().message;
-  std::vector<double> x0(static_cast<std::size_t>(m->nq + m->nv));
-  solver::getState(m, d, x0.data());
-  ASSERT_TRUE((*ilqr)->reset(x0.data(), 0.0, u.data()));
-  const double c0 = (*ilqr)->nominal().total;
-  for (int i = 0; i < 5; ++i) ASSERT_TRUE((*ilqr)->iterate());
-  EXPECT_LT((*ilqr)->nominal().total, c0);
+  EXPECT_TRUE(testing::iterationsLowerTheCost(m, d, *controls, **task, spec->knots));
 }
 
 }  // namespace
