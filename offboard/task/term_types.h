@@ -25,7 +25,9 @@
 // TermSpec's members; a field a new type adds fills TermSpec::values.
 //
 // This header and the parser need no MuJoCo; the builder's side
-// (term_builder.h) does.
+// (term_builder.h) and so the families in terms/, whose entries hold both
+// steps, do: hrp2_task_spec (TaskSpec.cmake) links MuJoCo and the cost
+// terms, not the solver.
 #pragma once
 
 #include <functional>
