@@ -13,7 +13,8 @@ add_library(hrp2_launch
   identify.cpp
   run_matrix.cpp
   main_job.cpp
-  studies.cpp)
+  studies.cpp
+  view_impact.cpp)
 target_include_directories(hrp2_launch PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hrp2_launch PUBLIC hrp2_scenario hrp2_judge hrp2_dds hrp2_csv Threads::Threads)
 hrp2_target_defaults(hrp2_launch)

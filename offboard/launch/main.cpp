@@ -8,7 +8,8 @@
 //   plan SCENARIO... [axes]  print the command lines each run would start, start nothing
 //   judge SCENARIO DIR [axes] judge the logs a run left in DIR again (the axes say which run it was)
 //   list                     the shipped scenarios
-// (main_job.h: `main`, make run's main job; studies.h: `studies`, the paper's studies.)
+// (main_job.h: `main`, make run's main job; studies.h: `studies`, the paper's studies;
+// view_impact.h: `view-impact`, what the live view costs.)
 // Exit codes: 0 every run passed, 1 a run failed or could not run, 2 bad arguments or
 // scenario files, 130 interrupted.
 #include <CLI/CLI.hpp>
@@ -21,6 +22,7 @@
 #include "offboard/launch/main_job.h"
 #include "offboard/launch/run_matrix.h"
 #include "offboard/launch/studies.h"
+#include "offboard/launch/view_impact.h"
 #include "offboard/scenario/scenario_flags.h"
 
 namespace {
@@ -149,6 +151,9 @@ int main(int argc, char** argv) {
   StudiesArgs studies_args;
   CLI::App* studies = app.add_subcommand("studies", "the paper's studies (lockstep): OUT/studies.md");
   addStudiesOptions(*studies, studies_args);
+  ViewImpactArgs view_args;
+  CLI::App* view_cmd = app.add_subcommand("view-impact", "the live view's cost: runs without and with it (needs a display)");
+  addViewImpactOptions(*view_cmd, view_args);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -176,6 +181,7 @@ int main(int argc, char** argv) {
   }
   if (main_cmd->parsed()) return runMainJob(main_args, bin);
   if (studies->parsed()) return runStudies(studies_args, bin);
+  if (view_cmd->parsed()) return runViewImpact(view_args, bin);
   if (judge_cmd->parsed()) {
     if (Status s = finishRunArgs(judge_args); !s) return fail(s.error().message, 2);
     judge_args.opt.dry_run = true;  // resolve the run, identify nothing

@@ -3,7 +3,7 @@
 # own X server (xvfb-run -a: a free display number, so parallel agents and
 # tests never share one), against hrp2-view-probe (a standing robot, a
 # solver's status naming a target, the solver's own target reader) or a
-# real lockstep run, over DDS on a domain of its own. One ctest per CASE:
+# real lockstep run (hrp2-launch), over DDS on a domain of its own. One ctest per CASE:
 #   window           the window opens; a screenshot (ffmpeg x11grab, the X
 #                    server's pixels) shows the robot: robot-coloured pixels
 #                    in the middle of the picture where the same view before
@@ -163,8 +163,8 @@ killed_lockstep)
   # lost (its DDS deadline, 300 ms of wall time, is a liveness check that a
   # loaded 2-core machine can miss): give it 5 s here, and say so if it tripped.
   run() {
-    bash "$here/../hil/run_scenario.sh" upper_body lockstep "$1" --build "$build" --domain "$2" --duration 3 --report-only \
-      --link-opts deadline_ms=5000 > "$1.txt" 2>&1
+    "$build/offboard/launch/hrp2-launch" run upper_body --clock lockstep --out "$1" --domain "$2" --duration 3 --report-only \
+      --link deadline_ms=5000 > "$1.txt" 2>&1
   }
   run "$dir/alone" 172 || { fail "the run without a viewer failed: $(tail -3 "$dir/alone.txt")"; }
   start_view 173 "$dir/view.txt"
@@ -187,7 +187,8 @@ killed_lockstep)
   [ -n "$p" ] && [ "$p" -gt 5 ] && pass "it had watched $p plans" || fail "the viewer saw no plans before it was killed: $(tail -1 "$dir/view.txt")"
   wait $rpid || fail "the watched run failed: $(tail -3 "$dir/watched.txt")"
   for r in alone watched; do
-    grep -q "peer-lost=0 " "$dir/$r/rt.txt" || fail "the $r run's robot lost the solver: $(grep 'last trip' "$dir/$r/rt.txt")"
+    grep -qE "^RTSUMMARY .* trips_peer_lost=0( |$)" "$dir/$r/rt.txt" ||
+      fail "the $r run's robot lost the solver: $(grep -o 'last_trip=[^ ]*' "$dir/$r/rt.txt")"
   done
   a=$(grep '^RESULT' "$dir/alone.txt"); b=$(grep '^RESULT' "$dir/watched.txt")
   echo "  alone:   $a"

@@ -2,6 +2,7 @@
 # table; the robot stands 30 s on the fallback (hold), through a 100 N push
 # for 0.2 s at the waist at plant time 12 s.
 scenario: fallback_multi_contact
+description: "multi_contact, the solver killed at 3.5 s (hand on the table): stands 30 s, 100 N push"
 extends: multi_contact
 duration: 35
 faults:

@@ -1,6 +1,7 @@
 # fallback_multi_contact on the wall clock, on make run's robot; the push at
 # plant time 20 s.
 scenario: fallback_multi_contact_wallclock
+description: "fallback_multi_contact on the wall clock, on make run's robot"
 extends: fallback_multi_contact
 clock: wallclock
 duration: 45

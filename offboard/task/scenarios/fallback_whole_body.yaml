@@ -4,6 +4,7 @@
 # plant time 12 s) during the fallback. Lockstep waits 10 s of real time for
 # the dead solver before its clock runs on.
 scenario: fallback_whole_body
+description: "whole_body, the solver killed at 6 s: the fallback stands 30 s through a 100 N push"
 extends: whole_body
 duration: 37
 faults:

@@ -2,6 +2,7 @@
 # plant, the solver on its identified model); the push at plant time 20 s:
 # past the solver's warm-up and the trip.
 scenario: fallback_whole_body_wallclock
+description: "fallback_whole_body on the wall clock, on make run's robot"
 extends: fallback_whole_body
 clock: wallclock
 duration: 45

@@ -3,6 +3,7 @@
 # it (its target is under the top, so it presses), then the left hand to a
 # ball in front. The targets judged are the task's own phase targets.
 scenario: multi_contact
+description: "(c) lean on the table with the right hand, reach a ball with the left (paper V-C)"
 task: multi_contact
 duration: 6.5
 targets: {send: false, from_task: true}

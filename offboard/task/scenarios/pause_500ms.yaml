@@ -2,6 +2,7 @@
 # from 4.5 s no policy reaches the robot (hrp2-rt --link-outage, repeatable).
 # The runtime holds, resumes by itself and the experiment passes.
 scenario: pause_500ms
+description: "whole_body through a 500 ms link outage at 4.5 s (lockstep): hold, then resume"
 extends: whole_body
 faults:
   - {link_outage: {at: 4.5, ms: 500}}

@@ -3,6 +3,7 @@
 # scheduler stall or a Wi-Fi blip would. The runtime holds and resumes. On
 # make run's robot: the realistic plant, the solver on its identified model.
 scenario: pause_solver
+description: "make run's robot, the solver stopped 1 s at task time 4.5 s (wall clock): hold, resume"
 extends: whole_body
 clock: wallclock
 duration: 11

@@ -7,6 +7,7 @@
 # it. The right hand reaches for a target that holds, circles (5 cm, 8 s a
 # turn) and holds again for the last 4 s.
 scenario: run
+description: "make run: the realistic robot in hrp2-sim, hrp2-rt over shared memory, hrp2-mpc over DDS"
 task: whole_body_reaching
 clock: wallclock
 duration: 20

@@ -2,6 +2,7 @@
 # V-A): arms and torso planned, legs held by their servos. The target holds,
 # moves along two thirds of a 6 cm circle at ~6 cm/s, then holds again.
 scenario: upper_body
+description: "(a) upper-body reaching of a moving target, position-driven model (paper V-A)"
 task: upper_body_reaching
 duration: 8
 # The position-driven model's feedback gains are strong enough to shake the

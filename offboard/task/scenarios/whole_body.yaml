@@ -2,6 +2,7 @@
 # model, the plan executed by the joint servos (paper V-B). The target
 # holds, moves along two thirds of a 6 cm circle, then holds again.
 scenario: whole_body
+description: "(b) whole-body reaching of a moving target while balancing (paper V-B)"
 task: whole_body_reaching
 duration: 8
 targets:
