@@ -79,7 +79,12 @@ endforeach()
 # A real 1 s stall of hrp2-mpc (SIGSTOP, SIGCONT) on the wall clock.
 hrp2_hil_test(hil_pause_solver_wallclock pause_solver LABELS "hil;outage;wallclock" SERIAL)
 
-# The dead-solver path over real DDS with the real runtime (wall clock).
-add_test(NAME hil_kill_restart_solver
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_restart_test.sh ${PROJECT_BINARY_DIR} ${_out}/kill_restart)
+# The dead-peer path over real DDS with the real runtime (wall clock): a
+# killed solver, the fallback, a restarted solver that is not heard until
+# the re-arm (kill_restart_test.cpp).
+add_executable(hil_kill_restart_test kill_restart_test.cpp)
+target_link_libraries(hil_kill_restart_test PRIVATE hrp2_launch GTest::gtest GTest::gtest_main)
+target_compile_definitions(hil_kill_restart_test PRIVATE HRP2_BIN_RT="$<TARGET_FILE:hrp2-rt>" HRP2_BIN_MPC="$<TARGET_FILE:hrp2-mpc>")
+hrp2_target_defaults(hil_kill_restart_test)
+add_test(NAME hil_kill_restart_solver COMMAND hil_kill_restart_test)
 set_tests_properties(hil_kill_restart_solver PROPERTIES LABELS hil TIMEOUT 120 RUN_SERIAL TRUE)
