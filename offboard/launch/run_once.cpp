@@ -151,6 +151,22 @@ Expected<RunOutcome> judgeRunDir(const Plan& plan, const std::string& out, bool 
   auto v = judge::judgeRun(logs, static_cast<long>(*overruns), plan.judge);
   if (!v) return makeError(out + ": " + v.error().message);
   o.verdict = std::move(v.value());
+  if (plan.impairment) {
+    // Loss and delay alike: did the run pass, and what did the watchdog do about the link?
+    std::int64_t trips = 0;
+    for (const char* k : {"trips_stale", "trips_exhausted", "trips_peer_lost", "trips_fault"}) {
+      auto n = o.rt_summary.integer(k);
+      if (!n) return makeError(out + "/rt.txt: " + n.error().message);
+      trips += *n;
+    }
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "RESULT link-impairment loss_pct=%s delay_ms=%s jitter_ms=%s pass=%d hand_error_cm=%.2f lag_p50_ms=%.1f trips=%lld",
+                  scenario::formatNumber(plan.impairment->loss_pct).c_str(), scenario::formatNumber(plan.impairment->delay_ms).c_str(),
+                  scenario::formatNumber(plan.impairment->jitter_ms).c_str(), o.verdict.pass ? 1 : 0,
+                  o.verdict.metrics.hand_error_cm, o.verdict.metrics.lag_p50_ms, static_cast<long long>(trips));
+    o.verdict.results.push_back(buf);
+  }
   std::fputs(o.verdict.report.c_str(), log);
   if (!ends.empty()) std::fprintf(log, "  processes: %s\n", ends.c_str());
   for (const auto& r : o.verdict.results) std::fprintf(log, "%s\n", r.c_str());

@@ -148,6 +148,8 @@ Expected<Plan> planRun(const RunRequest& req, unsigned domain, const Binaries& b
     if (f.kind == Fault::Kind::kLinkOutage) {
       p.robot.argv.push_back("--link-outage=" + formatNumber(f.at_s) + ":" + formatNumber(f.ms));
     } else if (f.kind == Fault::Kind::kLinkImpairment) {
+      if (p.impairment) return f.where.error("link_impairment", "given twice (one impairment per run)");
+      p.impairment = f;
       p.robot.argv.push_back("--link-impairment=loss_pct=" + formatNumber(f.loss_pct) + ",delay_ms=" + formatNumber(f.delay_ms) +
                              ",jitter_ms=" + formatNumber(f.jitter_ms));
     } else if (f.kind == Fault::Kind::kKillSolver || f.kind == Fault::Kind::kPauseSolver) {

@@ -49,6 +49,7 @@ struct Plan {
   std::vector<scenario::TargetPoint> targets;
   judge::JudgeOptions judge;
   std::vector<scenario::Fault> solver_faults;  // kills and pauses, timed on the solver's task time
+  std::optional<scenario::Fault> impairment;   // the link's loss, delay and jitter (RESULT link-impairment)
   std::string mpc_name = "hrp2-mpc";
 };
 

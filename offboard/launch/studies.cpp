@@ -262,6 +262,63 @@ class Studies {
     }
   }
 
+  // Pushes while the solver tracks: the largest that passes, per scenario and direction.
+  void pushWhileTracking(std::ostream& md) {
+    md << "\n## 6. Pushes while tracking (lockstep, make run's robot: the realistic plant, the solver on its identified model)\n\n"
+       << "A 0.2 s push at the waist while the solver works (whole-body reaching: at 3 s, mid-circle; multi-contact: at 4 s, the\n"
+       << "right hand on the table, the left reaching), from 40 N up in steps of 40 N until a run fails; pass = every criterion of\n"
+       << "the scenario (hand, feet within 1 cm, no fall). The capture-point margin is the run's smallest (negative: the capture\n"
+       << "point left the feet's polygon, and only a step could have caught it).\n\n"
+       << "| scenario | push | largest that passed | capture-point margin then (cm) | the next (N): what failed | its margin (cm) |\n"
+       << "|---|---|---|---|---|---|\n";
+    struct Dir {
+      const char* name;
+      double x, y;
+    };
+    const Dir dirs[] = {{"forward", 1, 0}, {"backward", -1, 0}, {"sideways (left)", 0, 1}};
+    for (const char* sc : {"whole_body", "multi_contact"}) {
+      const double at = std::string(sc) == "whole_body" ? 3.0 : 4.0;
+      for (const Dir& d : dirs) {
+        double passed = 0, passed_margin = 0, failed = 0, failed_margin = 0;
+        std::string why = "—";
+        for (double f = 40; f <= 400; f += 40) {
+          std::string slug;
+          for (char c : std::string(d.name)) slug += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+          Row r = run(sc, "push_" + std::string(sc) + "_" + slug + "_" + formatNumber(f), [&](RunRequest& q) {
+            q.spec.robot.plant = "realistic";
+            q.gains_file = std::string(HRP2_SOURCE_DIR) + "/offboard/model/identified/realistic.yaml";
+            scenario::Fault push;
+            push.kind = scenario::Fault::Kind::kPush;
+            push.at_s = at;
+            push.force_n = {f * d.x, f * d.y, 0};
+            push.duration_s = 0.2;
+            q.spec.faults.push_back(push);
+            q.extra_tags.emplace_back("push_n", formatNumber(f));
+            q.report_only = false;
+          });
+          if (!r.outcome) break;
+          const judge::Verdict& v = r.outcome->verdict;
+          std::printf("RESULT push scenario=%s direction=%s force_n=%s pass=%d fell=%d feet_cm=%.2f hand_error_cm=%.2f "
+                      "balance_margin_cm=%.1f\n",
+                      sc, slug.c_str(), formatNumber(f).c_str(), v.pass ? 1 : 0, v.fell ? 1 : 0, v.metrics.foot_slip_cm,
+                      v.metrics.hand_error_cm, v.metrics.balance_margin_cm);
+          if (!v.pass) {
+            failed = f;
+            failed_margin = v.metrics.balance_margin_cm;
+            why = v.failures.front().substr(0, v.failures.front().find(" ("));
+            break;
+          }
+          passed = f;
+          passed_margin = v.metrics.balance_margin_cm;
+        }
+        md << "| " << sc << " | " << d.name << " | " << (passed > 0 ? formatNumber(passed) + " N" : "none") << " | "
+           << (passed > 0 ? fixed(passed_margin, 1) : "—") << " | " << (failed > 0 ? formatNumber(failed) + ": " + why : "none up to 400 N")
+           << " | " << (failed > 0 ? fixed(failed_margin, 1) : "—") << " |\n";
+        md.flush();
+      }
+    }
+  }
+
  private:
   static std::string hand(const Row& r) { return r.outcome ? fixed(r.outcome->verdict.metrics.hand_error_cm, 2) : "—"; }
   static std::string fell(const Row& r) { return r.outcome ? (r.outcome->verdict.fell ? "1" : "0") : "—"; }
@@ -312,6 +369,7 @@ int runStudies(const StudiesArgs& a, const Binaries& bin) {
   if (want('3')) st.trackingModes(md);
   if (want('4')) st.mismatch(md);
   if (want('5')) st.lagSweep(md);
+  if (want('6')) st.pushWhileTracking(md);
   md.close();
   std::printf("\ntables: %s\n", md_path.c_str());
   std::ifstream in(md_path);

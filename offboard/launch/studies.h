@@ -13,7 +13,9 @@
 //   3. tracking modes (II-F): feedback, feedforward, reference;
 //   4. model mismatch: mass, servo gains, friction, the realistic robot,
 //      each on the nominal model and on the model identified on that plant;
-//   5. the lag sweep: every experiment on both plants at lags 10..60 ms.
+//   5. the lag sweep: every experiment on both plants at lags 10..60 ms;
+//   6. pushes while tracking: the largest push whole-body reaching and
+//      multi-contact stand forward, backward and sideways.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -26,7 +28,7 @@ namespace hrp2::launch {
 
 struct StudiesArgs {
   std::string out = "out/studies";
-  std::string only = "1234";   // the sections to run (digits); 5 (the lag sweep) on request
+  std::string only = "1234";   // the sections to run (digits); 5 (the lag sweep) and 6 (pushes) on request
   std::string lags = "10:60:5";  // section 5's lags, ms
 };
 
