@@ -4,9 +4,9 @@
 #include <signal.h>
 
 #include <filesystem>
-#include <fstream>
 
 #include "offboard/launch/run_once.h"
+#include "offboard/launch/text_file.h"
 
 namespace hrp2::launch {
 
@@ -32,9 +32,8 @@ Expected<std::string> identifyPlant(const std::string& plant_keys, const std::st
     // A run the user interrupts: the identification stops with it.
     if (interruptFlag().load()) c->signal(SIGTERM);
   }
-  std::ifstream in(dir + "/flow.txt");
-  std::string l, last;
-  while (std::getline(in, l)) {
+  std::string last;
+  for (const std::string& l : readLines(dir + "/flow.txt")) {
     if (l.rfind("identify", 0) == 0 || l.rfind("RESULT identify", 0) == 0) std::fprintf(log, "%s\n", l.c_str());
     if (!l.empty()) last = l;
   }

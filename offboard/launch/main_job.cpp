@@ -12,6 +12,7 @@
 #include "offboard/csv/csv_table.h"
 #include "offboard/launch/identify.h"
 #include "offboard/launch/run_once.h"
+#include "offboard/launch/text_file.h"
 #include "offboard/scenario/scenario_flags.h"
 
 namespace hrp2::launch {
@@ -34,14 +35,6 @@ void addMainJobOptions(CLI::App& cmd, MainJobArgs& a) {
 
 namespace {
 
-std::vector<std::string> linesOf(const std::string& path) {
-  std::vector<std::string> out;
-  std::ifstream in(path);
-  std::string l;
-  while (std::getline(in, l)) out.push_back(l);
-  return out;
-}
-
 // An outside tool (gnuplot, hrp2-render and ffmpeg through tests/pictures' wrappers), waited for.
 int runTool(const SpawnSpec& s) {
   auto c = ChildProcess::spawn(s);
@@ -51,12 +44,12 @@ int runTool(const SpawnSpec& s) {
 }
 
 std::string firstLine(const std::string& path) {
-  const auto l = linesOf(path);
+  const auto l = readLines(path);
   return l.empty() ? "no output" : l.front();
 }
 
 std::string lastLine(const std::string& path) {
-  const auto l = linesOf(path);
+  const auto l = readLines(path);
   return l.empty() ? "no output" : l.back();
 }
 
@@ -141,7 +134,7 @@ int runMainJob(const MainJobArgs& a, const Binaries& bin) {
   } else if (s.robot.model != "nominal") {
     req.gains_file = s.robot.model;
     std::string made_on;
-    for (const auto& l : linesOf(req.gains_file))
+    for (const auto& l : readLines(req.gains_file))
       if (l.rfind("# identified on: ", 0) == 0 && made_on.empty()) made_on = l.substr(17);
     std::fprintf(log, "make run: the solver plans on %s (%s)\n", req.gains_file.c_str(), made_on.c_str());
   }
@@ -201,15 +194,15 @@ int runMainJob(const MainJobArgs& a, const Binaries& bin) {
     return 1;
   }
   // The processes' own summaries, as they wrote them for people.
-  for (const auto& l : linesOf(a.out + "/sim.txt")) {
+  for (const auto& l : readLines(a.out + "/sim.txt")) {
     std::fprintf(log, "%s\n", l.rfind("hrp2-sim summary: ", 0) == 0 ? ("simulated robot: " + l.substr(18)).c_str() : l.c_str());
   }
   std::string mpc_last;
-  for (const auto& l : linesOf(a.out + "/mpc.txt"))
+  for (const auto& l : readLines(a.out + "/mpc.txt"))
     if (l.rfind("hrp2-mpc:", 0) == 0) mpc_last = l;
   if (!mpc_last.empty()) std::fprintf(log, "%s\n", mpc_last.c_str());
   bool in_summary = false;
-  for (const auto& l : linesOf(a.out + "/rt.txt")) {
+  for (const auto& l : readLines(a.out + "/rt.txt")) {
     if (l.rfind("hrp2-rt summary", 0) == 0) in_summary = true;
     if (l.rfind("RTSUMMARY", 0) == 0) break;
     if (in_summary) std::fprintf(log, "%s\n", l.c_str());
@@ -263,7 +256,7 @@ int runMainJob(const MainJobArgs& a, const Binaries& bin) {
   const int vid = runTool(render);
   std::fprintf(log, "%s\n", vid == 0 ? ("video: " + a.out + "/run.mp4 (frames in " + a.out + "/frames/)").c_str()
                                      : ("video: not rendered (" + lastLine(a.out + "/render.err") + ")").c_str());
-  for (const auto& l : linesOf(a.out + "/view.txt"))
+  for (const auto& l : readLines(a.out + "/view.txt"))
     if (l.rfind("RESULT view ", 0) == 0) std::fprintf(log, "live view: %s\n", l.substr(12).c_str());
   for (const auto& r : o->verdict.results)
     if (r.rfind("RESULT run", 0) == 0 || r.rfind("RESULT recovery", 0) == 0) std::fprintf(log, "%s\n", r.c_str());

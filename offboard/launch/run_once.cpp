@@ -15,6 +15,7 @@
 #include "offboard/csv/csv_table.h"
 #include "offboard/launch/domain_lease.h"
 #include "offboard/launch/solver_clock.h"
+#include "offboard/launch/text_file.h"
 #include "offboard/scenario/scenario_flags.h"
 
 namespace hrp2::launch {
@@ -83,36 +84,23 @@ class FaultTimer {
   std::thread thread_;
 };
 
-std::string textOf(const std::string& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-std::vector<std::string> linesOf(const std::string& path) {
-  std::vector<std::string> out;
-  std::ifstream in(path);
-  std::string l;
-  while (std::getline(in, l)) out.push_back(l);
-  return out;
-}
-
 // What both sides saw when a run failed (for a machine nobody can log into):
 // the solver's first cycles and errors, the robot's summary. Shown, not read.
 void explainFailure(std::FILE* log, const std::string& out) {
   std::fprintf(log, "  --- for the failure: hrp2-mpc's first cycles (%s/mpc.txt)\n", out.c_str());
   int shown = 0;
-  for (const auto& l : linesOf(out + "/mpc.txt")) {
+  for (const auto& l : readLines(out + "/mpc.txt")) {
     if (l.rfind("cycle", 0) == 0 && shown++ < 4) std::fprintf(log, "  %s\n", l.substr(0, 400).c_str());
   }
   shown = 0;
-  for (const auto& l : linesOf(out + "/mpc.txt")) {
+  for (const auto& l : readLines(out + "/mpc.txt")) {
     const bool says = l.find("rror") != std::string::npos || l.find("efuse") != std::string::npos ||
                       l.find("eject") != std::string::npos || l.find("lost") != std::string::npos;
     if (says && shown++ < 5) std::fprintf(log, "  %s\n", l.substr(0, 300).c_str());
   }
   std::fprintf(log, "  --- hrp2-rt's summary (%s/rt.txt)\n", out.c_str());
   shown = 0;
-  for (const auto& l : linesOf(out + "/rt.txt")) {
+  for (const auto& l : readLines(out + "/rt.txt")) {
     if (l.rfind("RTSUMMARY", 0) != 0 && shown++ < 12) std::fprintf(log, "  %s\n", l.c_str());
   }
 }
@@ -132,7 +120,7 @@ Expected<RunOutcome> judgeRunDir(const Plan& plan, const std::string& out, bool 
                                  const std::string& ends) {
   RunOutcome o;
   o.ends = ends;
-  auto summary = rt::SummaryLine::find(textOf(out + "/rt.txt"), "RTSUMMARY");
+  auto summary = rt::SummaryLine::find(readText(out + "/rt.txt"), "RTSUMMARY");
   if (!summary) return makeError(out + "/rt.txt: " + summary.error().message + (ends.empty() ? "" : " (" + ends + ")"));
   o.rt_summary = *summary;
   auto gt = csv::CsvTable::read(out + "/gt.csv");
@@ -296,12 +284,12 @@ Expected<RunOutcome> runOnce(const RunRequest& req, const Binaries& bin, std::FI
   const int rt_rc = robot->exitCode();
   if (rt_rc != 0 && rt_rc != 4) {
     std::string tail;
-    const auto err = linesOf(out + "/rt.err");
+    const auto err = readLines(out + "/rt.err");
     for (std::size_t i = err.size() > 3 ? err.size() - 3 : 0; i < err.size(); ++i) tail += "\n  " + err[i];
     return makeError("hrp2-rt " + robot->endText() + " (" + o.ends + ")" + tail);
   }
   if (rt_rc == 4) {
-    for (const auto& l : linesOf(out + "/rt.txt"))
+    for (const auto& l : readLines(out + "/rt.txt"))
       if (l.find("HAL fault") != std::string::npos) std::fprintf(log, "  hrp2-rt: %s\n", l.c_str() + l.find_first_not_of(' '));
   }
   for (const auto& l : o.fault_log) std::fprintf(log, "  %s\n", l.c_str());

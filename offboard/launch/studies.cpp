@@ -11,8 +11,9 @@
 #include "offboard/launch/identify.h"
 #include "offboard/launch/run_matrix.h"
 #include "offboard/launch/run_once.h"
-#include "rt/core/summary_line.h"
+#include "offboard/launch/text_file.h"
 #include "offboard/scenario/scenario_flags.h"
+#include "rt/core/summary_line.h"
 
 namespace hrp2::launch {
 
@@ -174,8 +175,7 @@ class Studies {
             continue;
           }
           gains = *g;
-          std::ifstream flow(a_.out + "/identify_" + slug + "/flow.txt");
-          auto id = rt::SummaryLine::find(std::string(std::istreambuf_iterator<char>(flow), {}), "RESULT identify");
+          auto id = rt::SummaryLine::find(readText(a_.out + "/identify_" + slug + "/flow.txt"), "RESULT identify");
           if (id) {
             auto gmax = id->text("gains_max_error_pct");
             auto mass = id->text("mass_error_pct");
@@ -372,8 +372,7 @@ int runStudies(const StudiesArgs& a, const Binaries& bin) {
   if (want('6')) st.pushWhileTracking(md);
   md.close();
   std::printf("\ntables: %s\n", md_path.c_str());
-  std::ifstream in(md_path);
-  std::printf("%s", std::string(std::istreambuf_iterator<char>(in), {}).c_str());
+  std::printf("%s", readText(md_path).c_str());
   return interruptFlag().load() ? 130 : 0;
 }
 

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "offboard/launch/run_once.h"
+#include "offboard/launch/text_file.h"
 #include "offboard/scenario/scenario_flags.h"
 
 namespace hrp2::launch {
@@ -86,8 +87,7 @@ int runViewImpact(const ViewImpactArgs& a, const Binaries& bin) {
     side.lag99.push_back(o->verdict.metrics.lag_p99_ms);
     std::string view_line;
     if (watched) {
-      std::ifstream in(req.out_dir + "/view.txt");
-      auto v = rt::SummaryLine::find(std::string(std::istreambuf_iterator<char>(in), {}), "RESULT view");
+      auto v = rt::SummaryLine::find(readText(req.out_dir + "/view.txt"), "RESULT view");
       if (v) {
         auto f = v->number("fps");
         if (f) fps.push_back(*f);
