@@ -195,6 +195,7 @@ int runMainJob(const MainJobArgs& a, const Binaries& bin) {
   }
   // The processes' own summaries, as they wrote them for people.
   for (const auto& l : readLines(a.out + "/sim.txt")) {
+    if (l.rfind("SIMSUMMARY ", 0) == 0) continue;  // for programs
     std::fprintf(log, "%s\n", l.rfind("hrp2-sim summary: ", 0) == 0 ? ("simulated robot: " + l.substr(18)).c_str() : l.c_str());
   }
   std::string mpc_last;
