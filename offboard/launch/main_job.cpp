@@ -171,6 +171,7 @@ int runMainJob(const MainJobArgs& a, const Binaries& bin) {
                                scenario::formatNumber(a.view_max_fps)},
                               a.out + "/view.txt", "=stdout");
       v.nice = a.view_nice;
+      v.env = {"LP_NUM_THREADS=1"};  // Mesa's software GL draws on one core, not on every one
       return std::vector<SpawnSpec>{v};
     };
     hooks.on_observers_checked = [&](const std::vector<const ChildProcess*>& v) {

@@ -69,6 +69,7 @@ int runViewImpact(const ViewImpactArgs& a, const Binaries& bin) {
                                  scenario::formatNumber(a.max_fps)},
                                 req.out_dir + "/view.txt", "=stdout");
         v.nice = a.nice;
+        v.env = {"LP_NUM_THREADS=1"};  // Mesa's software GL draws on one core, not on every one
         return std::vector<SpawnSpec>{v};
       };
     }
