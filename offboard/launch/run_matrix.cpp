@@ -66,107 +66,131 @@ std::string slug(const std::string& keys) {
   return s.empty() ? "nominal" : s;
 }
 
+// One point of the axes' product (empty: the scenario's own value).
+struct Combo {
+  std::optional<std::string> clock, robot, plant, model;
+  std::optional<double> lag;
+  std::optional<long> seed;
+  int repeat = 1;
+};
+
+std::vector<Combo> product(const Axes& ax) {
+  std::vector<Combo> out;
+  for (const auto& clock : axis(ax.clocks))
+    for (const auto& robot : axis(ax.robots))
+      for (const auto& plant : axis(ax.plants))
+        for (const auto& model : axis(ax.models))
+          for (const auto& lag : axis(ax.lags_ms))
+            for (const auto& seed : axis(ax.seeds))
+              for (int k = 1; k <= ax.repeat; ++k) out.push_back(Combo{clock, robot, plant, model, lag, seed, k});
+  return out;
+}
+
+// The scenario `base` at `c`, with the axes' other settings: the request
+// (the model still a name: nominal, identify or a file) and its folder name.
+Expected<RunRequest> applyCombo(const ScenarioSpec& base, const Combo& c, const Axes& ax, std::string& model, std::string& dir) {
+  RunRequest req;
+  ScenarioSpec& s = req.spec;
+  s = base;
+  dir = s.name;
+  if (c.clock) {
+    if (*c.clock != "lockstep" && *c.clock != "wallclock") return makeError("--clock '" + *c.clock + "': lockstep or wallclock");
+    s.clock = *c.clock == "lockstep" ? scenario::Clock::kLockstep : scenario::Clock::kWallclock;
+  }
+  dir += "_" + std::string(toString(s.clock));
+  if (c.robot) {
+    if (*c.robot == "sim") s.robot.path = scenario::RobotPath::kSim;
+    else if (*c.robot == "shm") s.robot.path = scenario::RobotPath::kShm;
+    else if (*c.robot == "can") s.robot.path = scenario::RobotPath::kCan;
+    else return makeError("--robot '" + *c.robot + "': sim, shm or can");
+  }
+  if (s.robot.path != scenario::RobotPath::kSim) dir += "_" + std::string(toString(s.robot.path));
+  if (c.plant) {
+    if (*c.plant != "nominal" && *c.plant != "realistic") return makeError("--plant '" + *c.plant + "': nominal or realistic");
+    s.robot.plant = *c.plant;
+  }
+  for (const auto& [key, v] : ax.sim) scenario::setKey(s.robot.sim, key, v);
+  if (c.seed) {
+    scenario::setKey(s.robot.sim, "seed", std::to_string(*c.seed));
+    req.extra_tags.emplace_back("seed", std::to_string(*c.seed));
+  }
+  if (s.robot.plant != "nominal") dir += "_" + s.robot.plant;
+  if (c.seed) dir += "_seed" + std::to_string(*c.seed);
+  if (c.lag) {
+    s.lag_ms = *c.lag;
+    req.extra_tags.emplace_back("lag_ms", formatNumber(*c.lag));
+    dir += "_lag" + formatNumber(*c.lag);
+  }
+  if (ax.tau_ms) {
+    s.tau_ms = *ax.tau_ms;
+    req.extra_tags.emplace_back("tau_ms", formatNumber(*ax.tau_ms));
+  }
+  if (ax.duration_s) s.duration_s = *ax.duration_s;
+  if (ax.tracking) s.tracking = *ax.tracking;
+  for (const auto& [key, v] : ax.solver) scenario::setKey(s.solver, key, v);
+  for (const auto& [key, v] : ax.runtime) scenario::setKey(s.runtime, key, v);
+  for (const auto& f : ax.faults) s.faults.push_back(f);
+  model = c.model.value_or("scenario");
+  if (model == "scenario") model = s.robot.model;
+  if (model == "auto") {
+    model = s.robot.plant == "nominal" && s.robot.sim.empty() ? "nominal" : isShippedRealistic(s.robot) ? shippedModel() : "identify";
+  }
+  if (c.model && *c.model != "scenario") {
+    dir += "_model-" + (model == "nominal" || model == "identify" ? model : slug(std::filesystem::path(model).stem().string()));
+  }
+  if (ax.repeat > 1) {
+    req.extra_tags.emplace_back("run", std::to_string(c.repeat));
+    dir += "_r" + std::to_string(c.repeat);
+  }
+  req.domain = ax.domain;
+  req.link_opts = ax.link_opts;
+  return req;
+}
+
 }  // namespace
 
 Expected<std::vector<MatrixRun>> expandAxes(const Axes& ax, const MatrixOptions& opt, const Binaries& bin,
                                             std::FILE* log) {
   if (ax.scenarios.empty()) return makeError("no scenario given");
   if (ax.repeat < 1) return makeError("--repeat must be at least 1");
-  std::vector<MatrixRun> runs;
-  std::size_t total = ax.scenarios.size() * std::max<std::size_t>(1, ax.clocks.size()) *
-                      std::max<std::size_t>(1, ax.robots.size()) * std::max<std::size_t>(1, ax.plants.size()) *
-                      std::max<std::size_t>(1, ax.models.size()) * std::max<std::size_t>(1, ax.lags_ms.size()) *
-                      std::max<std::size_t>(1, ax.seeds.size()) * static_cast<std::size_t>(ax.repeat);
-  const bool single = total == 1;
+  const std::vector<Combo> combos = product(ax);
+  const bool single = ax.scenarios.size() * combos.size() == 1;
   const std::string id_root = opt.identify_root.empty() ? opt.out_root + "/identify" : opt.identify_root;
   std::map<std::string, std::string> identified;  // plant keys -> gains file (identified once per matrix)
+  std::vector<MatrixRun> runs;
   for (const auto& name : ax.scenarios) {
     auto base = scenario::parseScenarioFile(name);
     if (!base) return base.error();
-    for (const auto& clock : axis(ax.clocks))
-      for (const auto& robot : axis(ax.robots))
-        for (const auto& plant : axis(ax.plants))
-          for (const auto& model : axis(ax.models))
-            for (const auto& lag : axis(ax.lags_ms))
-              for (const auto& seed : axis(ax.seeds))
-                for (int k = 1; k <= ax.repeat; ++k) {
-                  ScenarioSpec s = *base;
-                  std::string dir = s.name;
-                  RunRequest req;
-                  if (clock) {
-                    if (*clock != "lockstep" && *clock != "wallclock") return makeError("--clock '" + *clock + "': lockstep or wallclock");
-                    s.clock = *clock == "lockstep" ? scenario::Clock::kLockstep : scenario::Clock::kWallclock;
-                  }
-                  dir += "_" + std::string(toString(s.clock));
-                  if (robot) {
-                    if (*robot == "sim") s.robot.path = scenario::RobotPath::kSim;
-                    else if (*robot == "shm") s.robot.path = scenario::RobotPath::kShm;
-                    else if (*robot == "can") s.robot.path = scenario::RobotPath::kCan;
-                    else return makeError("--robot '" + *robot + "': sim, shm or can");
-                  }
-                  if (s.robot.path != scenario::RobotPath::kSim) dir += "_" + std::string(toString(s.robot.path));
-                  if (plant) {
-                    if (*plant != "nominal" && *plant != "realistic") return makeError("--plant '" + *plant + "': nominal or realistic");
-                    s.robot.plant = *plant;
-                  }
-                  for (const auto& [key, v] : ax.sim) scenario::setKey(s.robot.sim, key, v);
-                  if (seed) {
-                    scenario::setKey(s.robot.sim, "seed", std::to_string(*seed));
-                    req.extra_tags.emplace_back("seed", std::to_string(*seed));
-                  }
-                  if (s.robot.plant != "nominal") dir += "_" + s.robot.plant;
-                  if (seed) dir += "_seed" + std::to_string(*seed);
-                  if (lag) {
-                    s.lag_ms = *lag;
-                    req.extra_tags.emplace_back("lag_ms", formatNumber(*lag));
-                    dir += "_lag" + formatNumber(*lag);
-                  }
-                  if (ax.tau_ms) {
-                    s.tau_ms = *ax.tau_ms;
-                    req.extra_tags.emplace_back("tau_ms", formatNumber(*ax.tau_ms));
-                  }
-                  if (ax.duration_s) s.duration_s = *ax.duration_s;
-                  if (ax.tracking) s.tracking = *ax.tracking;
-                  for (const auto& [key, v] : ax.solver) scenario::setKey(s.solver, key, v);
-                  for (const auto& [key, v] : ax.runtime) scenario::setKey(s.runtime, key, v);
-                  for (const auto& f : ax.faults) s.faults.push_back(f);
-                  // The solver's model.
-                  std::string m = model.value_or("scenario");
-                  if (m == "scenario") m = s.robot.model;
-                  if (m == "auto") {
-                    m = s.robot.plant == "nominal" && s.robot.sim.empty() ? "nominal"
-                        : isShippedRealistic(s.robot)                     ? shippedModel()
-                                                                          : "identify";
-                  }
-                  if (model && *model != "scenario") dir += "_model-" + (m == "nominal" || m == "identify" ? m : slug(std::filesystem::path(m).stem().string()));
-                  if (m == "identify") {
-                    const std::string keys = plantKeys(s.robot);
-                    auto it = identified.find(keys);
-                    if (it == identified.end()) {
-                      std::string gains = id_root + "/" + slug(keys) + "/gains.yaml";
-                      if (!opt.dry_run) {
-                        auto g = identifyPlant(keys, id_root + "/" + slug(keys), bin, log);
-                        if (!g) return g.error();
-                        gains = *g;
-                      }
-                      it = identified.emplace(keys, gains).first;
-                    }
-                    req.gains_file = it->second;
-                    req.identified = true;
-                  } else if (m != "nominal") {
-                    req.gains_file = m;
-                  }
-                  if (ax.repeat > 1) {
-                    req.extra_tags.emplace_back("run", std::to_string(k));
-                    dir += "_r" + std::to_string(k);
-                  }
-                  req.spec = std::move(s);
-                  req.out_dir = single ? opt.out_root : opt.out_root + "/" + dir;
-                  req.report_only = opt.report_only;
-                  req.domain = ax.domain;
-                  req.link_opts = ax.link_opts;
-                  runs.push_back(MatrixRun{std::move(req), std::nullopt, ""});
-                }
+    for (const Combo& c : combos) {
+      std::string model, dir;
+      auto req = applyCombo(*base, c, ax, model, dir);
+      if (!req) return req.error();
+      // A product of axes may pair the lockstep clock with a plant in its own process: not a run.
+      if (req->spec.clock == scenario::Clock::kLockstep && req->spec.robot.path != scenario::RobotPath::kSim && c.clock && c.robot) {
+        std::fprintf(log, "(skipped %s: robot %s runs on the wall clock only)\n", dir.c_str(), c.robot->c_str());
+        continue;
+      }
+      if (model == "identify") {
+        const std::string keys = plantKeys(req->spec.robot);
+        auto it = identified.find(keys);
+        if (it == identified.end()) {
+          std::string gains = id_root + "/" + slug(keys) + "/gains.yaml";
+          if (!opt.dry_run) {
+            auto g = identifyPlant(keys, id_root + "/" + slug(keys), bin, log);
+            if (!g) return g.error();
+            gains = *g;
+          }
+          it = identified.emplace(keys, gains).first;
+        }
+        req->gains_file = it->second;
+        req->identified = true;
+      } else if (model != "nominal") {
+        req->gains_file = model;
+      }
+      req->out_dir = single ? opt.out_root : opt.out_root + "/" + dir;
+      req->report_only = opt.report_only;
+      runs.push_back(MatrixRun{std::move(req.value()), std::nullopt, ""});
+    }
   }
   return runs;
 }
@@ -182,7 +206,8 @@ std::vector<std::string> passRates(const std::vector<MatrixRun>& runs) {
   for (const MatrixRun& r : runs) {
     const auto& s = r.request.spec;
     std::string key = "scenario=" + s.name + " mode=" + std::string(toString(s.clock)) + " plant=" + s.robot.plant +
-                      " robot=" + std::string(toString(s.robot.path));
+                      " robot=" + std::string(toString(s.robot.path)) +
+                      " model=" + (r.request.gains_file.empty() ? "nominal" : "identified");
     for (const auto& [k, v] : r.request.extra_tags)
       if (k != "seed" && k != "run") key += " " + k + "=" + v;
     auto g = std::find_if(groups.begin(), groups.end(), [&](const Group& x) { return x.key == key; });

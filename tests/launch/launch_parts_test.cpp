@@ -149,7 +149,7 @@ TEST(RunMatrix, PassRatesGroupRunsThatDifferOnlyBySeedOrRepeat) {
   }
   const auto lines = passRates(runs);
   ASSERT_EQ(lines.size(), 1u);
-  EXPECT_EQ(lines[0], "RESULT pass-rate scenario=whole_body mode=lockstep plant=nominal robot=sim runs=3 passed=2 "
+  EXPECT_EQ(lines[0], "RESULT pass-rate scenario=whole_body mode=lockstep plant=nominal robot=sim model=nominal runs=3 passed=2 "
                       "worst_hand_cm=2.50 worst_feet_cm=0.30 worst_drift_cm=-");
 }
 
