@@ -14,12 +14,18 @@ target_include_directories(hrp2_rtcore PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hrp2_rtcore PUBLIC Threads::Threads)
 hrp2_target_defaults(hrp2_rtcore)
 
-# The malloc/new interposer: an object library so it is always linked in.
-# Sanitizers interpose these themselves, so it is empty under them.
-add_library(hrp2_alloc_interposer OBJECT alloc_interposer.cpp)
+# The malloc/new counting: an object library so it is always linked in. The
+# interposer in plain builds; under ThreadSanitizer or AddressSanitizer, which
+# interpose these themselves, the sanitizer's malloc/free hooks (the same
+# counts); none in the fuzz tree.
+if(HRP2_SANITIZE STREQUAL "thread" OR HRP2_SANITIZE STREQUAL "address")
+  add_library(hrp2_alloc_interposer OBJECT alloc_sanitizer_hooks.cpp)
+else()
+  add_library(hrp2_alloc_interposer OBJECT alloc_interposer.cpp)
+endif()
 target_include_directories(hrp2_alloc_interposer PUBLIC ${PROJECT_SOURCE_DIR})
 hrp2_target_defaults(hrp2_alloc_interposer)
-if(HRP2_SANITIZE)
+if(HRP2_SANITIZE STREQUAL "fuzzer")
   set(HRP2_ALLOC_INTERPOSER "" CACHE INTERNAL "")
 else()
   set(HRP2_ALLOC_INTERPOSER $<TARGET_OBJECTS:hrp2_alloc_interposer> CACHE INTERNAL "")

@@ -6,8 +6,10 @@
 // hrp2_alloc_interposer) is linked into a binary, every malloc, calloc,
 // realloc, aligned allocation, free and operator new/delete made inside an
 // RT section is counted; tests and hrp2-rt assert the counts stay zero.
-// Without the interposer the counters stay zero and interposed() is false,
-// so a check can tell "no allocations" from "not measured".
+// Under ThreadSanitizer or AddressSanitizer the sanitizer's malloc/free
+// hooks count the same calls instead (rt/core/alloc_sanitizer_hooks.cpp).
+// Without either the counters stay zero and interposed() is false, so a
+// check can tell "no allocations" from "not measured".
 #pragma once
 
 #include <cstdint>

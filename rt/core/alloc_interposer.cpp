@@ -3,7 +3,8 @@
 // Linked (as an object library, so the linker cannot drop it) into test
 // binaries and hrp2-rt. Each entry point notes the call with alloc_guard and
 // forwards to glibc's own implementation (__libc_*). Not used with
-// ThreadSanitizer or AddressSanitizer, which interpose these themselves.
+// ThreadSanitizer or AddressSanitizer, which interpose these themselves
+// (their allocator's hooks count there: alloc_sanitizer_hooks.cpp).
 #include <cerrno>
 #include <cstddef>
 #include <cstring>

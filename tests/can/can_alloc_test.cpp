@@ -1,6 +1,6 @@
 // The RT path allocates nothing: read() and write() of the master, after
 // warm-up, in the active state and in the error state (hold cycles), with
-// the malloc/new interposer linked in.
+// the allocation counting linked in (the interposer, or a sanitizer's hooks).
 #include <gtest/gtest.h>
 
 #include "can_rig.h"
@@ -11,10 +11,7 @@ namespace {
 namespace ag = rt::alloc_guard;
 
 TEST(CanRtPath, NoAllocationInReadOrWriteAfterWarmUp) {
-#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
-  GTEST_SKIP() << "sanitizer build: the allocation interposer is not linked";
-#endif
-  ASSERT_TRUE(ag::interposed()) << "the allocation interposer is not linked: nothing would be measured";
+  ASSERT_TRUE(ag::interposed()) << "the allocation counting is not linked: nothing would be measured";
   test::Rig rig;
   rig.bringUp();
   hal::JointCommand cmd;

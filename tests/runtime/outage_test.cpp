@@ -195,14 +195,10 @@ TEST(RuntimeOutage, HoldAndFallbackAllocateNothing) {
   EXPECT_EQ(s.watchdog.fallbacks, 1u);
   EXPECT_EQ(s.mode, RuntimeMode::kFallback);  // policies came back at 3.1 s: no re-arm, it stays
   EXPECT_EQ(s.outage_policies_lost, 130u);     // 2.6 s at 50 Hz
-  EXPECT_EQ(s.loop.minor_faults_after_warmup, 0);
-  EXPECT_EQ(s.loop.major_faults_after_warmup, 0);
-#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
-  GTEST_SKIP() << "sanitizer build: the allocation interposer is not linked";
-#endif
-  ASSERT_TRUE(rt::alloc_guard::interposed()) << "the allocation interposer is not linked: nothing would be measured";
+  ASSERT_TRUE(rt::alloc_guard::interposed()) << "the allocation counting is not linked: nothing would be measured";
   EXPECT_EQ(s.rt_allocations, 0u);
   EXPECT_EQ(s.rt_frees, 0u);
+  rt::testing::expectNoPageFaultsAfterWarmup(s.loop);
 }
 
 TEST(LinkOutage, ParsesWindowsAndRefusesNonsense) {

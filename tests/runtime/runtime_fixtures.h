@@ -5,6 +5,8 @@
 #include <climits>
 #include <functional>
 
+#include <gtest/gtest.h>
+
 #include "hal/hal.h"
 #include "policy/link.h"
 #include "policy/wave_policy.h"
@@ -12,6 +14,32 @@
 #include "rt/runtime/runtime.h"
 
 namespace hrp2::rt::testing {
+
+// The RT thread's page faults after warm-up are zero: asserted in the plain
+// build, reported and not asserted under a sanitizer, whose runtime maps its
+// own memory lazily, so that the first touch of a new page of it faults on
+// whichever thread makes it, the RT thread included, outside the project's
+// code. Seen under ThreadSanitizer (perf record -e page-faults on the RT
+// thread): 3 faults at the thread's first blocking call (its signal context
+// is mapped and its shadow reset then; a loop on a SimClock first sleeps
+// for real when a gate holds it, which may be after warm-up), and 1 when it
+// first stores a new stack in TSan's global stack depot (a synchronisation
+// from a new call stack, the fallback's entry; which page is new depends on
+// what the whole process stored before, so the count changes with the
+// tests that ran first). There the count says nothing about the RT path.
+// Call it last: under a sanitizer it marks the test skipped (after every
+// other assertion ran), with the counts it saw and why.
+inline void expectNoPageFaultsAfterWarmup(const LoopCounters& c) {
+#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "RT page faults after warm-up not asserted in a sanitizer build (saw minor=" << c.minor_faults_after_warmup
+               << " major=" << c.major_faults_after_warmup
+               << "): the sanitizer maps its own memory (a thread's signal context, its stack depot, shadow) lazily "
+                  "and the first touches fault on the RT thread outside the project's code; the plain build asserts 0";
+#else
+  EXPECT_EQ(c.minor_faults_after_warmup, 0);
+  EXPECT_EQ(c.major_faults_after_warmup, 0);
+#endif
+}
 
 // A 200 Hz lockstep run of `ticks` ticks, no RT scheduling. Tests end it on
 // the tick before a policy is due, so what the receiver handles is exact.

@@ -178,14 +178,10 @@ void expectNoAllocationsNoPageFaults(hrp2::hal::Backend& hal, rt::WallClock& clo
   EXPECT_EQ(s.receiver.rejected, 0u);
   EXPECT_EQ(s.wakeup.count, 3000u);
   EXPECT_EQ(s.duration.count, 3000u);
-  EXPECT_EQ(s.loop.minor_faults_after_warmup, 0);
-  EXPECT_EQ(s.loop.major_faults_after_warmup, 0);
-#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
-  GTEST_SKIP() << "sanitizer build: the allocation interposer is not linked";
-#endif
-  ASSERT_TRUE(hrp2::rt::alloc_guard::interposed()) << "the allocation interposer is not linked: nothing would be measured";
+  ASSERT_TRUE(hrp2::rt::alloc_guard::interposed()) << "the allocation counting is not linked: nothing would be measured";
   EXPECT_EQ(s.rt_allocations, 0u);
   EXPECT_EQ(s.rt_frees, 0u);
+  rt::testing::expectNoPageFaultsAfterWarmup(s.loop);
 }
 
 TEST(RuntimeWallClock, NoAllocationsNoPageFaultsWhilePoliciesArrive) {
