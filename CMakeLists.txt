@@ -60,6 +60,7 @@ add_subdirectory(hal)          # the robot description and the HAL interface
 add_subdirectory(policy)       # policies, validation, messages, link seams
 add_subdirectory(rt/estimator) # the onboard base estimator (IMU, leg kinematics, contacts)
 add_subdirectory(rt/runtime)   # the robot-side runtime (tick, receiver, watchdog)
+add_subdirectory(rt/robot)     # the robot assembled: its options, its link's time gates, its runtime
 add_subdirectory(drivers)      # CAN, DDS, shared memory, the MuJoCo plant
 if(HRP2_OFFBOARD)
   add_subdirectory(offboard)   # model, solver, costs, tasks, MPC, sysid, render

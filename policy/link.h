@@ -25,7 +25,11 @@ namespace hrp2::policy {
 struct SourceEvent {
   // kPeerLost: the transport noticed the solver is gone (liveliness,
   // deadline); the runtime's watchdog holds at once instead of waiting T1.
-  enum class Kind : std::uint8_t { kPolicy, kTimeout, kClosed, kRejected, kPeerLost };
+  // kDropped: a policy was lost on its way to the robot (a decorator's
+  // scripted outage or impairment, rt/robot/): nothing reached the runtime,
+  // but the source has moved on to its next policy; `out` holds the lost
+  // one (its stamps say which state it answered).
+  enum class Kind : std::uint8_t { kPolicy, kTimeout, kClosed, kRejected, kPeerLost, kDropped };
   Kind kind = Kind::kTimeout;
   Reject reason = Reject::kNone;  // kRejected: refused by the transport (malformed, unauthorised, schema)
 };
@@ -40,12 +44,20 @@ class PolicySource {
   // next policy, so simulated time can be held there until that policy is
   // in the runtime (INT64_MAX: not known, nothing is held).
   virtual std::int64_t nextGenNs() const noexcept { return INT64_MAX; }
+  // The peer is known to be gone now, without an event: a decorator that
+  // decides it on the runtime's clock (lockstep, rt/robot/lockstep_link.h)
+  // says so here. Asked on the RT thread's behalf: lock-free, never blocks.
+  virtual bool peerGone() const noexcept { return false; }
 };
 
 class StateSink {
  public:
   virtual ~StateSink() = default;
   virtual void publish(const RobotStateMsg& state) = 0;
+  // Called by the runtime's publisher thread about once a millisecond,
+  // whether or not a state went out: a sink that sends again by itself (the
+  // lockstep cadence repeating an unanswered request) does it here.
+  virtual void poll() {}
 };
 
 class StateSource {
@@ -72,7 +84,7 @@ class TargetSource {
 // `--state=SPEC` choose): the policy source and the state sink the
 // transport offers (null where it offers none), whether its policies answer
 // the states it carries (a solver: lockstep runs then hold simulated time
-// for each answer, rt/runtime/lockstep_cadence.h), and how to wake blocked
+// for each answer, rt/robot/lockstep_cadence.h), and how to wake blocked
 // calls at shutdown.
 class RobotLink {
  public:

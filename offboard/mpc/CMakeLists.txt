@@ -11,7 +11,7 @@ add_library(hrp2_mpc
   scripted_targets.cpp
   status_publisher.cpp)
 target_include_directories(hrp2_mpc PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hrp2_mpc PUBLIC hrp2_task hrp2_solver hrp2_policy hrp2_runtime hrp2_sim_backend PRIVATE hrp2_csv)
+target_link_libraries(hrp2_mpc PUBLIC hrp2_task hrp2_solver hrp2_policy hrp2_robot hrp2_sim_backend PRIVATE hrp2_csv)
 hrp2_target_defaults(hrp2_mpc)
 hrp2_solver_arch(hrp2_mpc)
 

@@ -1,64 +1,59 @@
-// offboard/mpc/inprocess_robot.cpp — build the runtime on the lockstep plant, run it, summarise.
+// offboard/mpc/inprocess_robot.cpp — build the robot (rt::Robot) on the lockstep plant, run it, summarise.
 #include "offboard/mpc/inprocess_robot.h"
 
 #include <cmath>
 #include <numbers>
 
-#include "rt/runtime/runtime_summary.h"
+#include "rt/robot/robot_summary.h"
 
 namespace hrp2::mpc {
 
-namespace {
-constexpr std::int64_t kControlPeriodNs = 5'000'000;  // the HRP-2's 200 Hz (hal::kControlPeriodS)
-}
-
 Expected<std::unique_ptr<InProcessRobot>> InProcessRobot::create(const InProcessSettings& s) {
-  if (!(s.lag_s > 0) || !(s.duration_s > 0)) {
+  // hrp2-rt's settings, in lockstep, without RT scheduling or locked memory.
+  rt::RuntimeOptions o = s.robot;
+  o.clock = "lockstep";
+  o.no_rt = true;
+  o.no_mlock = true;
+  if (!(o.lockstep_lag_ms > 0) || !(o.duration_s > 0)) {
     return makeError(ErrorCode::kInvalid, "in-process robot: the lag and the duration must be positive");
   }
+  auto cfg = rt::robotConfig(o);
+  if (!cfg) return cfg.error();
   std::unique_ptr<InProcessRobot> r(new InProcessRobot());
+  r->rate_hz_ = o.rate_hz;
   // The task's scene first, so --sim may still name another one.
   const std::string args = "mode=lockstep,scene=" + s.scene + (s.sim_args.empty() ? "" : "," + s.sim_args);
-  const hal::BackendContext ctx{&r->clock_, kControlPeriodNs};
+  const hal::BackendContext ctx{&r->clock_, cfg->runtime.loop.period_ns};
   auto plant = sim::makeSimBackendTyped(args, ctx);
   if (!plant) return makeError(ErrorCode::kInvalid, "--sim: " + plant.error().message);
   r->plant_ = std::move(plant.value());
-
-  rt::RuntimeConfig cfg;
-  cfg.loop.period_ns = kControlPeriodNs;
-  cfg.loop.realtime = false;     // a simulation: no SCHED_FIFO, no mlock
-  cfg.loop.lock_memory = false;
-  cfg.loop.max_ticks = static_cast<std::uint64_t>(std::llround(s.duration_s * 1e9 / static_cast<double>(kControlPeriodNs)));
-  cfg.mode = s.tracking;
-  cfg.lockstep_lag_ns = static_cast<std::int64_t>(std::llround(s.lag_s * 1e9));
-  cfg.publisher.log_path = s.log_path;
-  r->runtime_ = std::make_unique<rt::Runtime>(r->clock_, *r->plant_, &r->link_, &r->link_, cfg);
+  r->robot_ = std::make_unique<rt::Robot>(r->clock_, *r->plant_, &r->link_, &r->link_, /*answers_states=*/true, *cfg);
   return r;
 }
 
 InProcessRobot::~InProcessRobot() {
   close();
-  if (runtime_) runtime_->stop();
+  if (robot_) robot_->stop();
 }
 
 Status InProcessRobot::start() {
-  if (Status st = runtime_->start(); !st) return makeError(ErrorCode::kUnavailable, "in-process robot: " + st.error().message);
+  if (Status st = robot_->start(); !st) return makeError(ErrorCode::kUnavailable, "in-process robot: " + st.error().message);
   started_ = true;
   return Status::Ok();
 }
 
 void InProcessRobot::close() {
   link_.close();
-  if (runtime_) runtime_->requestStop();
+  if (robot_) robot_->requestStop();
 }
 
 Status InProcessRobot::finish(std::FILE* out) {
   close();
-  runtime_->stop();
-  const rt::RuntimeStatus st = runtime_->status();
+  robot_->stop();
+  const rt::RuntimeStatus st = robot_->status().runtime;
   const sim::GroundTruthSummary gt = plant_->groundTruthSummary();
   const sim::GroundTruth& last = gt.last;
-  const std::uint64_t refused = runtime_->rejects() != nullptr ? runtime_->rejects()->total() : 0;
+  const std::uint64_t refused = robot_->rejects() != nullptr ? robot_->rejects()->total() : 0;
   std::fprintf(out,
                "hrp2-mpc: robot: %.2f s simulated, %llu policies accepted, %llu refused, mode %s; base height min %.3f m, "
                "max tilt %.1f deg%s\n",
@@ -77,10 +72,10 @@ Status InProcessRobot::finish(std::FILE* out) {
 }
 
 void InProcessRobot::summarize(rt::SummaryFields& f) const {
-  const rt::RuntimeStatus st = runtime_->status();
+  const rt::RobotStatus st = robot_->status();
   const sim::GroundTruthSummary gt = plant_->groundTruthSummary();
-  const double seconds = static_cast<double>(st.loop.ticks * static_cast<std::uint64_t>(kControlPeriodNs)) * 1e-9;
-  const rt::SummaryFields robot = rt::runtimeSummary(st, runtime_->rejects(), 1e9 / static_cast<double>(kControlPeriodNs), seconds);
+  const rt::SummaryFields robot =
+      rt::robotSummary(st, robot_->rejects(), rate_hz_, static_cast<double>(st.runtime.loop.ticks) / rate_hz_);
   for (const auto& [k, v] : robot.items()) f.add("robot_" + k, v);
   f.add("robot_fell", gt.fell);
   f.add("robot_sim_seconds", gt.last.t, 3);

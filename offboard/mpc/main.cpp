@@ -28,6 +28,7 @@
 #include "offboard/task/task_instance.h"
 #include "rt/core/spec_args.h"
 #include "rt/core/summary_line.h"
+#include "rt/robot/runtime_options.h"
 
 namespace {
 
@@ -123,6 +124,15 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"feedback", "feedforward", "reference"}))->capture_default_str();
   app.add_option("--sim", sim_args, "inprocess: plant settings k=v,... (drivers/sim: noise, mismatch, latency, log=CSV)");
   app.add_option("--robot-log", robot_log, "inprocess: the runtime's per-tick CSV (as hrp2-rt --log)");
+  // The in-process robot's other settings: hrp2-rt's own flags, the same code
+  // (rt/robot/runtime_options.h); --duration, --tracking, --plant-lag and
+  // --robot-log above are hrp2-rt's --duration, --mode, --lockstep-lag-ms
+  // (in s) and --log.
+  mpc::SolverLinkContext lctx;
+  CLI::App* robot_flags = app.add_option_group(
+      "in-process robot", "inprocess: the robot's settings, as hrp2-rt's flags of the same names");
+  const std::vector<CLI::Option*> robot_options =
+      rt::bindRuntimeOptions(*robot_flags, lctx.inprocess.robot, rt::RobotFlags::kInProcess);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -131,6 +141,19 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     return fail(std::string(e.what()) + " (see --help)", 2);
+  }
+  // The in-process robot's settings: its own flags mapped, then checked as hrp2-rt checks them.
+  rt::RuntimeOptions& robot_opts = lctx.inprocess.robot;
+  robot_opts.lockstep_lag_ms = (plant_lag >= 0 ? plant_lag : std::max(lag, 0.005)) * 1e3;
+  robot_opts.duration_s = duration;
+  robot_opts.log_path = robot_log;
+  robot_opts.tracking = tracking;
+  if (rt::splitSpec(link).first == "inprocess") {
+    if (auto checked = rt::robotConfig(robot_opts); !checked) return fail(checked.error().message, 2);
+  } else {
+    for (const CLI::Option* o : robot_options) {
+      if (o->count() > 0) return fail(o->get_name() + " is the in-process robot's (--link=inprocess); give it to hrp2-rt", 2);
+    }
   }
 
   // Task, model, solver.
@@ -164,14 +187,9 @@ int main(int argc, char** argv) {
   for (const auto& t : targets)
     if (Status st = scripted.add(t); !st) return fail(st.error().message, 2);
 
-  // The link (for inprocess: the robot, told by the inprocess-only flags).
-  mpc::SolverLinkContext lctx;
+  // The link (for inprocess: the robot, told by the inprocess flags).
   lctx.inprocess.sim_args = sim_args;
   lctx.inprocess.scene = model::toString(ti->spec.model.scene);
-  lctx.inprocess.lag_s = plant_lag >= 0 ? plant_lag : std::max(lag, 0.005);
-  lctx.inprocess.duration_s = duration;
-  lctx.inprocess.log_path = robot_log;
-  if (!policy::parseTrackingMode(tracking, &lctx.inprocess.tracking)) return fail("--tracking '" + tracking + "'", 2);
   auto end = links.create(link, lctx);
   if (!end) return fail("--link: " + end.error().message, end.error().code == ErrorCode::kInvalid ? 2 : 3);
   mpc::SolverEnd& robot = **end;

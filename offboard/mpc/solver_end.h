@@ -22,6 +22,7 @@
 #include "rt/core/error.h"
 #include "rt/core/registry.h"
 #include "rt/core/summary_line.h"
+#include "rt/robot/runtime_options.h"
 
 namespace hrp2::mpc {
 
@@ -51,14 +52,24 @@ class SolverEnd {
   virtual CycleObserver* observer() { return nullptr; }
 };
 
-// What an in-process robot is told (hrp2-mpc's inprocess-only flags).
+// What an in-process robot is told: the plant (hrp2-mpc's --sim, the task's
+// scene) and the robot's settings, hrp2-rt's (rt/robot/runtime_options.h:
+// the flags hrp2-mpc binds with RobotFlags::kInProcess, and its own
+// --duration, --tracking, --plant-lag and --robot-log mapped onto duration_s,
+// tracking, lockstep_lag_ms and log_path). It always runs in lockstep,
+// without RT scheduling or locked memory.
 struct InProcessSettings {
   std::string sim_args;          // --sim: drivers/sim keys (noise, mismatch, latency, log=CSV)
   std::string scene = "flat";    // the task's scene: flat | table
-  double lag_s = 0.04;           // the simulated policy lag τ (lockstep cadence)
-  double duration_s = 5.0;       // simulated seconds
-  policy::TrackingMode tracking = policy::TrackingMode::kFeedback;
-  std::string log_path;          // the runtime's per-tick CSV (hrp2-rt --log); empty: none
+  rt::RuntimeOptions robot = defaultRobot();
+
+  // hrp2-mpc's defaults: 5 simulated seconds at τ = 40 ms.
+  static rt::RuntimeOptions defaultRobot() {
+    rt::RuntimeOptions o;
+    o.duration_s = 5.0;
+    o.lockstep_lag_ms = 40.0;
+    return o;
+  }
 };
 
 struct SolverLinkContext {

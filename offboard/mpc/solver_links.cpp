@@ -15,7 +15,7 @@ namespace {
 Expected<std::unique_ptr<SolverEnd>> makeInProcess(std::string_view args, const SolverLinkContext& ctx) {
   if (!args.empty()) {
     return makeError(ErrorCode::kInvalid,
-                     "--link=inprocess takes no arguments (the robot's settings: --sim, --duration, --plant-lag, --tracking)");
+                     "--link=inprocess takes no arguments (the robot's settings: --sim, --duration, --plant-lag, --tracking and hrp2-rt's robot flags)");
   }
   auto r = InProcessRobot::create(ctx.inprocess);
   if (!r) return r.error();

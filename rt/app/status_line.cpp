@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "hal/robot_description.h"
-#include "rt/runtime/runtime_summary.h"
+#include "rt/robot/robot_summary.h"
 
 namespace hrp2::rt {
 
@@ -43,7 +43,8 @@ std::string resumeText(const RuntimeStatus& s) {
 
 }  // namespace
 
-std::string statusLine(const RuntimeStatus& s, const policy::RejectCounters* rejects) {
+std::string statusLine(const RobotStatus& robot, const policy::RejectCounters* rejects) {
+  const RuntimeStatus& s = robot.runtime;
   char age[32];
   if (s.policy_age_ns < 0) {
     std::snprintf(age, sizeof age, "-");
@@ -62,9 +63,9 @@ std::string statusLine(const RuntimeStatus& s, const policy::RejectCounters* rej
   std::string line = buf;
   line += resumeText(s);
   if (s.mode == policy::RuntimeMode::kFallback) line += " fallback=" + std::string(toString(s.fallback));
-  if (s.outage_policies_lost + s.outage_states_lost > 0) {
-    line += " outage: " + std::to_string(s.outage_states_lost) + " states, " + std::to_string(s.outage_policies_lost) +
-            " policies lost";
+  if (robot.link.outage_policies_lost + robot.link.outage_states_lost > 0) {
+    line += " outage: " + std::to_string(robot.link.outage_states_lost) + " states, " +
+            std::to_string(robot.link.outage_policies_lost) + " policies lost";
   }
   if (s.receiver.last_reject != policy::Reject::kNone) {
     line += " (last refusal: " + std::string(policy::toString(s.receiver.last_reject));
@@ -83,9 +84,9 @@ std::string statusLine(const RuntimeStatus& s, const policy::RejectCounters* rej
   return line;
 }
 
-std::string exitSummary(const RuntimeStatus& s, const policy::RejectCounters* rejects, double rate_hz,
+std::string exitSummary(const RobotStatus& s, const policy::RejectCounters* rejects, double rate_hz,
                         double seconds) {
-  const SummaryFields f = runtimeSummary(s, rejects, rate_hz, seconds);
+  const SummaryFields f = robotSummary(s, rejects, rate_hz, seconds);
   return humanSummary(f, s) + f.line("RTSUMMARY") + "\n";
 }
 

@@ -24,6 +24,8 @@ std::int64_t monotonicNowNs() noexcept;
 // non-RT threads' polling pauses, whatever the runtime's clock.
 void sleepForNs(std::int64_t ns) noexcept;
 
+class TimeGate;
+
 class Clock {
  public:
   virtual ~Clock() = default;
@@ -34,6 +36,14 @@ class Clock {
   virtual bool simulated() const noexcept = 0;
   // Makes pending and future sleeps return at once (shutdown).
   virtual void cancel() noexcept = 0;
+  // Holds time back until `gate` allows it (TimeGate, below): a simulated
+  // clock registers it and returns true; the wall clock waits for no one
+  // and returns false. Register before the loop starts, in the order the
+  // gates are to be asked; not thread-safe against sleepUntil.
+  virtual bool addGate(const TimeGate* gate) noexcept {
+    (void)gate;
+    return false;
+  }
 };
 
 class WallClock final : public Clock {
@@ -67,8 +77,8 @@ class SimClock final : public Clock {
   void cancel() noexcept override { cancelled_.store(true, std::memory_order_release); }
   bool cancelled() const noexcept { return cancelled_.load(std::memory_order_acquire); }
 
-  // Register before the loop starts; not thread-safe against sleepUntil.
-  bool addGate(const TimeGate* gate) noexcept;
+  // At most kMaxGates; asked in the order registered.
+  bool addGate(const TimeGate* gate) noexcept override;
   // Total real time sleepUntil spent waiting on gates (ns).
   std::int64_t gateWaitNs() const noexcept { return gate_wait_ns_.load(std::memory_order_relaxed); }
 

@@ -8,9 +8,7 @@
 #include <utility>
 
 #include "policy/resample.h"
-#include "rt/runtime/link_outage.h"
 #include "rt/core/saturating.h"
-#include "rt/runtime/lockstep_cadence.h"
 
 namespace hrp2::rt {
 
@@ -62,26 +60,19 @@ void PolicyReceiver::handleOne(std::int64_t timeout_ns) {
   switch (ev.kind) {
     case policy::SourceEvent::Kind::kPolicy: {
       const std::int64_t now = clock_.nowNs();
-      if (cfg_.outage != nullptr) {
-        // Lockstep: the policy arrives at the tick it comes into force.
-        const std::int64_t arrival = cfg_.cadence != nullptr ? cfg_.cadence->nextInstant(incoming_.t_measured_ns) : now;
-        if (cfg_.outage->policyLost(arrival)) {
-          if (cfg_.cadence != nullptr) cfg_.cadence->answered(incoming_.t_measured_ns);
-          return;
-        }
-      }
       if (reset_order_.exchange(false, std::memory_order_acq_rel)) order_seq_ = 0;
       const policy::Verdict v = policy::validate(incoming_, now, cfg_.limits, order_seq_, order_measured_ns_);
       if (!v.ok()) {
         rejects_.count(v.reason);
         last_reject_.store(static_cast<std::uint8_t>(v.reason), std::memory_order_relaxed);
         last_reject_index_.store(v.index, std::memory_order_relaxed);
-        if (cfg_.cadence != nullptr) cfg_.cadence->answered(incoming_.t_measured_ns);
         return;
       }
       accept();
       return;
     }
+    case policy::SourceEvent::Kind::kDropped:  // counted where it was dropped
+      return;
     case policy::SourceEvent::Kind::kRejected:
       rejects_.count(ev.reason);
       last_reject_.store(static_cast<std::uint8_t>(ev.reason), std::memory_order_relaxed);
@@ -107,7 +98,6 @@ void PolicyReceiver::accept() {
   slot.received_ns = now;
   waitForRtTick();
   plans_.publish();
-  if (cfg_.cadence != nullptr) cfg_.cadence->answered(incoming_.t_measured_ns);
   std::swap(active_, incoming_);  // swaps buffers: no allocation
   have_active_ = true;
   order_seq_ = active_.seq == 0 ? 1 : active_.seq;
@@ -135,7 +125,7 @@ ReceiverStats PolicyReceiver::stats() const noexcept {
   s.max_lag_ns = max_lag_.load(std::memory_order_relaxed);
   s.last_resample_ns = resample_ns_.load(std::memory_order_relaxed);
   s.source_closed = closed_.load(std::memory_order_relaxed);
-  s.peer_lost = peer_lost_.load(std::memory_order_relaxed);
+  s.peer_lost = peerLost();
   s.last_reject = static_cast<policy::Reject>(last_reject_.load(std::memory_order_relaxed));
   s.last_reject_index = last_reject_index_.load(std::memory_order_relaxed);
   return s;

@@ -15,6 +15,9 @@
 // receiver publishes only once the RT tick at the current instant is done
 // (the runtime's tick-done stamp), so the first tick to see a new plan is
 // always the next one: runs repeat exactly, whatever the machine's load.
+// What stands between it and the link (the lockstep cadence with a solver,
+// scripted outages: rt/robot/) decorates the source; the
+// receiver only sees a policy, a timeout, or a policy lost on the way.
 #pragma once
 
 #include <atomic>
@@ -32,15 +35,10 @@ namespace hrp2::rt {
 
 using PlanBuffer = TripleBuffer<policy::TickPlan>;
 
-class LockstepCadence;
-class LinkOutage;
-
 struct ReceiverConfig {
   std::int64_t period_ns = 5'000'000;
   policy::ValidationLimits limits;
   std::int64_t poll_timeout_ns = 100'000'000;  // how often the thread checks for stop
-  LockstepCadence* cadence = nullptr;          // lockstep with a solver: report accepted policies
-  LinkOutage* outage = nullptr;                // scripted outages: drop the policies arriving in one
 };
 
 struct ReceiverStats {
@@ -74,7 +72,9 @@ class PolicyReceiver final : public TimeGate {
 
   ReceiverStats stats() const noexcept;
   const policy::RejectCounters& rejects() const noexcept { return rejects_; }
-  bool peerLost() const noexcept { return peer_lost_.load(std::memory_order_acquire); }
+  // The link said the solver is gone (an event), or its source knows it is
+  // (PolicySource::peerGone: lockstep decides it on the simulated clock).
+  bool peerLost() const noexcept { return peer_lost_.load(std::memory_order_acquire) || source_.peerGone(); }
   // Any thread (the watchdog's re-arm, SIGUSR1): the next policy is not
   // ordered against the ones before it, so a restarted or corrected solver
   // is heard whatever the last accepted policy claimed.

@@ -25,22 +25,9 @@ Runtime::Runtime(Clock& clock, hal::Backend& hal, policy::PolicySource* source, 
       mode_(cfg_.mode),
       estimator_(cfg_.estimator) {
   cfg_.receiver.period_ns = cfg_.loop.period_ns;
-  auto* sim = dynamic_cast<SimClock*>(&clock_);
-  if (sim != nullptr && source_ != nullptr && cfg_.lockstep_lag_ns > 0) {
-    cadence_ = std::make_unique<LockstepCadence>(cfg_.lockstep_lag_ns, cfg_.loop.period_ns, clock_.nowNs());
-    sim->addGate(cadence_.get());
-    cfg_.receiver.cadence = cadence_.get();
-    cfg_.publisher.cadence = cadence_.get();
-  }
-  if (!cfg_.outages.empty()) {
-    outage_ = std::make_unique<LinkOutage>();
-    for (const OutageWindow& w : cfg_.outages) (void)outage_->add(w);  // beyond kMaxOutages: refused by the caller
-    cfg_.receiver.outage = outage_.get();
-    cfg_.publisher.outage = outage_.get();
-  }
   if (source_ != nullptr) {
     receiver_ = std::make_unique<PolicyReceiver>(clock_, *source_, *plans_, cfg_.receiver, &rt_done_ns_);
-    if (sim != nullptr) sim->addGate(receiver_.get());
+    (void)clock_.addGate(receiver_.get());  // a simulated clock waits for it; the wall clock does not
   }
   publisher_ = std::make_unique<StatePublisher>(*ring_, sink, cfg_.publisher, [this](policy::RobotStateMsg& m) {
     m.policies_rejected = receiver_ ? receiver_->rejects().total() : 0;
@@ -63,7 +50,6 @@ Status Runtime::start() {
   if (receiver_) receiver_->start();
   stopped_ = false;
   first_tick_ = true;
-  if (outage_) outage_->start(clock_.nowNs());
   rt_done_ns_.store(clock_.nowNs(), std::memory_order_release);  // no tick is due at the start instant
   if (Status s = loop_.start([this](const TickInfo& info) { return tick(info); }); !s) {
     stop();
@@ -174,8 +160,8 @@ bool Runtime::tick(const TickInfo& info) noexcept {
   wi.plan_measured_ns = plan ? plan->t_measured_ns : 0;
   wi.plan_apply_ns = plan ? plan->t_apply_ns : 0;
   wi.plan_covers_now = covers;
-  // Lockstep: the cadence decides in simulated time that the solver is gone.
-  wi.peer_lost = cadence_ ? cadence_->solverGone() : (receiver_ && receiver_->peerLost());
+  // Lockstep: the source's decorator decides in simulated time that the solver is gone.
+  wi.peer_lost = receiver_ && receiver_->peerLost();
   if (plan != nullptr) stateGap(x_, plan->qAt(plan_tick), &wi.joint_gap_rad, &wi.tilt_gap_rad);
   const std::uint64_t refused_before = watchdog_.counters().resumes_refused;
   const RuntimeMode m = watchdog_.update(wi);
@@ -250,10 +236,6 @@ RuntimeStatus Runtime::status() const {
   s.tracking = mode_.load(std::memory_order_relaxed);
   s.policy_age_ns = policy_age_.load(std::memory_order_relaxed);
   s.fallback = fallback_.kind();
-  if (outage_) {
-    s.outage_policies_lost = outage_->policiesLost();
-    s.outage_states_lost = outage_->statesLost();
-  }
   s.resume_joint_gap_rad = refused_gap_.load(std::memory_order_relaxed);
   s.est_touchdowns = est_touchdowns_.load(std::memory_order_relaxed);
   s.est_yaw_slips = est_yaw_slips_.load(std::memory_order_relaxed);

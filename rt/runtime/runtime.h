@@ -12,13 +12,16 @@
 // touches is allocated in the constructor; the tick never allocates, locks,
 // prints or calls the link. Other threads talk to it only through atomics
 // (tracking mode, re-arm, stop) and read its counters for the status line.
+// What stands between it and the link in a test or a simulation (the
+// lockstep cadence, scripted outages) is assembled around the
+// source and the sink outside it (rt/robot/robot.h); it sees a Clock, whose
+// gates it adds its receiver to, and no concrete clock type.
 #pragma once
 
 #include <atomic>
 #include <climits>
 #include <cstdint>
 #include <memory>
-#include <vector>
 
 #include "hal/hal.h"
 #include "policy/evaluate.h"
@@ -26,8 +29,6 @@
 #include "rt/estimator/base_estimator.h"
 #include "rt/core/clock.h"
 #include "rt/runtime/fallback.h"
-#include "rt/runtime/link_outage.h"
-#include "rt/runtime/lockstep_cadence.h"
 #include "rt/core/periodic_loop.h"
 #include "rt/runtime/policy_receiver.h"
 #include "rt/runtime/state_publisher.h"
@@ -43,12 +44,7 @@ struct RuntimeConfig {
   ReceiverConfig receiver;                // period is set from loop.period_ns
   PublisherConfig publisher;
   estimator::EstimatorConfig estimator;   // the onboard base estimator's tuning
-  // Lockstep with a solver over a link (SimClock only): the fixed policy
-  // lag τ of rt/runtime/lockstep_cadence.h. 0: off (states every state_every ticks).
-  std::int64_t lockstep_lag_ns = 0;
   std::int64_t halfsit_ns = 3'000'000'000;  // fallback half-sitting: the ramp's length
-  // Scripted link outages (rt/runtime/link_outage.h), relative to start().
-  std::vector<OutageWindow> outages;
 };
 
 struct RuntimeStatus {
@@ -68,7 +64,6 @@ struct RuntimeStatus {
   policy::TrackingMode tracking = policy::TrackingMode::kFeedback;
   std::int64_t policy_age_ns = -1;         // at the last tick; -1 without a plan
   FallbackKind fallback = FallbackKind::kHold;  // what the fallback after T2 does
-  std::uint64_t outage_policies_lost = 0, outage_states_lost = 0;
   double resume_joint_gap_rad = 0;         // at the last resume check that refused
   // The base estimator's events (rt/estimator): what the legs could not tell it.
   std::uint64_t est_touchdowns = 0, est_yaw_slips = 0, est_no_anchor = 0, est_without_imu = 0, est_without_ft = 0;
@@ -113,8 +108,6 @@ class Runtime {
   policy::PolicySource* source_;
   RuntimeConfig cfg_;
   std::unique_ptr<PlanBuffer> plans_;
-  std::unique_ptr<LockstepCadence> cadence_;
-  std::unique_ptr<LinkOutage> outage_;
   std::unique_ptr<TelemetryRing> ring_;
   std::unique_ptr<PolicyReceiver> receiver_;
   std::unique_ptr<StatePublisher> publisher_;

@@ -1,10 +1,9 @@
 // rt/runtime/state_publisher.cpp — draining telemetry to the link and the log.
 #include "rt/runtime/state_publisher.h"
 
+#include "rt/core/clock.h"
 #include "rt/core/index.h"
-#include "rt/runtime/link_outage.h"
 #include "rt/core/saturating.h"
-#include "rt/runtime/lockstep_cadence.h"
 
 #include <pthread.h>
 
@@ -56,46 +55,29 @@ void StatePublisher::drain() {
   TickRecord r;
   while (ring_.tryPop(r)) {
     if (log_ != nullptr) writeCsv(r);
-    const bool due = cfg_.cadence != nullptr ? cfg_.cadence->shouldPublish(r.stamp_ns)
-                                             : r.tick % static_cast<std::uint64_t>(cfg_.state_every) == 0;
+    if (sink_ == nullptr || r.tick % static_cast<std::uint64_t>(cfg_.state_every) != 0) continue;
     // A state is a new measurement: a tick that read no new frame (the wall
     // clock's plant thread had not stepped since) publishes nothing.
-    if (sink_ != nullptr && due && have_sent_ && r.stamp_ns <= last_sent_.stamp_ns) {
+    if (have_sent_ && r.stamp_ns <= last_stamp_ns_) {
       repeated_stamps_.fetch_add(1, std::memory_order_relaxed);
       continue;
     }
-    if (sink_ != nullptr && due && cfg_.outage != nullptr) {
-      const std::int64_t answer_lag = cfg_.cadence != nullptr ? cfg_.cadence->nextInstant(r.stamp_ns) - r.stamp_ns : 0;
-      if (cfg_.outage->stateLost(r.stamp_ns, answer_lag)) {
-        if (cfg_.cadence != nullptr) cfg_.cadence->answered(r.stamp_ns);  // no answer is coming: time goes on
-        continue;
-      }
-    }
-    if (sink_ != nullptr && due) {
-      policy::RobotStateMsg m;
-      m.seq = r.tick + 1;  // 1-based: 0 means "no state yet"
-      m.stamp_ns = r.stamp_ns;
-      m.q = r.q;
-      m.v = r.v;
-      m.base_measured = r.base_measured;
-      m.mode = r.mode;
-      m.active_policy_seq = r.plan_seq;
-      m.active_policy_measured_ns = r.plan_measured_ns;
-      if (decorate_) decorate_(m);
-      sink_->publish(m);
-      published_.fetch_add(1, std::memory_order_relaxed);
-      last_sent_ = m;
-      have_sent_ = true;
-      last_sent_real_ns_ = monotonicNowNs();
-    }
+    policy::RobotStateMsg m;
+    m.seq = r.tick + 1;  // 1-based: 0 means "no state yet"
+    m.stamp_ns = r.stamp_ns;
+    m.q = r.q;
+    m.v = r.v;
+    m.base_measured = r.base_measured;
+    m.mode = r.mode;
+    m.active_policy_seq = r.plan_seq;
+    m.active_policy_measured_ns = r.plan_measured_ns;
+    if (decorate_) decorate_(m);
+    sink_->publish(m);
+    published_.fetch_add(1, std::memory_order_relaxed);
+    last_stamp_ns_ = m.stamp_ns;
+    have_sent_ = true;
   }
-  constexpr std::int64_t kRepeatNs = 200'000'000;
-  if (sink_ != nullptr && cfg_.cadence != nullptr && cfg_.cadence->awaitingAnswer() &&
-      monotonicNowNs() - last_sent_real_ns_ > kRepeatNs) {
-    sink_->publish(last_sent_);
-    last_sent_real_ns_ = monotonicNowNs();
-    repeats_.fetch_add(1, std::memory_order_relaxed);
-  }
+  if (sink_ != nullptr) sink_->poll();
 }
 
 void StatePublisher::writeCsv(const TickRecord& r) {

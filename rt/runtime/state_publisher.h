@@ -5,7 +5,10 @@
 // `state_every`-th tick), and writes every record as a CSV line when a log
 // file is given. It is the only consumer of the ring. A state is a new
 // measurement: one whose stamp is not after the last one sent (a tick that
-// read a frame the plant had not renewed) is not sent, only counted.
+// read a frame the plant had not renewed) is not sent, only counted. What
+// stands between it and the link (the lockstep cadence with a solver,
+// scripted outages: rt/robot/) decorates the sink, which it polls about
+// once a millisecond (StateSink::poll).
 #pragma once
 
 #include <atomic>
@@ -21,14 +24,9 @@
 
 namespace hrp2::rt {
 
-class LockstepCadence;
-class LinkOutage;
-
 struct PublisherConfig {
-  int state_every = 1;     // publish one state per this many ticks
+  int state_every = 1;     // hand one state per this many ticks to the sink
   std::string log_path;    // CSV of every tick; empty: none
-  LockstepCadence* cadence = nullptr;  // lockstep with a solver: publish at its instants only
-  LinkOutage* outage = nullptr;        // scripted outages: withhold the states answered in one
 };
 
 class StatePublisher {
@@ -44,9 +42,9 @@ class StatePublisher {
   Status start();  // opens the log; fails with a clear message if it cannot
   void stop();     // drains what is left, closes the log
 
+  // States handed to the sink (what a decorator of it then sends is its own count).
   std::uint64_t published() const noexcept { return published_.load(std::memory_order_relaxed); }
   std::uint64_t logged() const noexcept { return logged_.load(std::memory_order_relaxed); }
-  std::uint64_t repeated() const noexcept { return repeats_.load(std::memory_order_relaxed); }
   // States not sent because their stamp was not newer than the last one's.
   std::uint64_t repeatedStamps() const noexcept { return repeated_stamps_.load(std::memory_order_relaxed); }
 
@@ -62,10 +60,9 @@ class StatePublisher {
   std::atomic<bool> stop_{false};
   std::thread thread_;
   std::atomic<std::uint64_t> published_{0}, logged_{0};
-  policy::RobotStateMsg last_sent_;   // lockstep: repeated while unanswered
-  std::int64_t last_sent_real_ns_ = 0;
+  std::int64_t last_stamp_ns_ = 0;   // of the last state handed to the sink
   bool have_sent_ = false;
-  std::atomic<std::uint64_t> repeats_{0}, repeated_stamps_{0};
+  std::atomic<std::uint64_t> repeated_stamps_{0};
 };
 
 }  // namespace hrp2::rt

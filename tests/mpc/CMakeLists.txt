@@ -33,3 +33,13 @@ set_tests_properties(hrp2_mpc_bad_gains PROPERTIES LABELS mpc PASS_REGULAR_EXPRE
 add_test(NAME hrp2_mpc_summary_line COMMAND hrp2-mpc --duration 0.1 --threads 2 --status off)
 set_tests_properties(hrp2_mpc_summary_line PROPERTIES LABELS mpc TIMEOUT 300
   PASS_REGULAR_EXPRESSION "\nMPCSUMMARY task=whole_body_reaching link=inprocess cycles=[1-9][0-9]* errors=0 .* run_ok=1 robot_ok=1 robot_ticks=20 .*robot_fell=0 ")
+# The in-process robot takes hrp2-rt's robot flags with their meaning: a
+# scripted outage longer than a short T2 ends in the fallback, which stays.
+add_test(NAME hrp2_mpc_inprocess_robot_flags COMMAND hrp2-mpc --duration 1.5 --threads 2 --status off
+  --link-outage=0.5:500 --hold-after-ms=200 --fallback-after-ms=450)
+set_tests_properties(hrp2_mpc_inprocess_robot_flags PROPERTIES LABELS mpc TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "\nMPCSUMMARY .* robot_mode=fallback .*robot_fallbacks=1 .*robot_last_trip=stale .*robot_outage_states_lost=[1-9]")
+# ... and refuses them for another link (the robot there is hrp2-rt).
+add_test(NAME hrp2_mpc_robot_flag_elsewhere COMMAND hrp2-mpc --link=dds --fallback=damping)
+set_tests_properties(hrp2_mpc_robot_flag_elsewhere PROPERTIES LABELS mpc
+  PASS_REGULAR_EXPRESSION "^hrp2-mpc: --fallback is the in-process robot's \\(--link=inprocess\\); give it to hrp2-rt\n$")

@@ -88,8 +88,8 @@ TaskRun runTask(const std::string& name, double seconds, bool estimate_lag) {
   EXPECT_TRUE(loop) << (loop ? "" : loop.error().message);
   InProcessSettings rs;
   rs.scene = ti ? model::toString(ti->spec.model.scene) : "flat";
-  rs.lag_s = 0.04;
-  rs.duration_s = seconds;
+  rs.robot.lockstep_lag_ms = 40.0;
+  rs.robot.duration_s = seconds;
   auto robot = InProcessRobot::create(rs);
   EXPECT_TRUE(robot) << (robot ? "" : robot.error().message);
   if (!ti || !loop || !robot) return out;
@@ -116,9 +116,9 @@ TaskRun runTask(const std::string& name, double seconds, bool estimate_lag) {
   out.min_base_z = gt.min_base_z;
   out.max_tilt_rad = gt.max_tilt_rad;
   out.last = gt.last;
-  const rt::RuntimeStatus rst = (*robot)->runtime().status();
+  const rt::RuntimeStatus rst = (*robot)->robot().status().runtime;
   out.runtime_accepted = rst.receiver.accepted;
-  out.runtime_refused = (*robot)->runtime().rejects()->total();
+  out.runtime_refused = (*robot)->robot().rejects()->total();
   out.mode = rst.mode;
   out.cycles = collect.cycles;
   out.accepted = sink.accepted;

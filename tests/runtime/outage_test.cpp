@@ -2,16 +2,12 @@
 // short gap holds and resumes by itself, counted; a resume is refused when
 // the plan disagrees with the measured state; past T2 the fallback takes
 // over and stays (hold keeps the targets, half-sitting ramps there within
-// the rate limit); scripted link outages drop what they
-// should; the outage flag's text.
+// the rate limit). Scripted link outages: tests/robot/link_outage_test.cpp.
 #include <gtest/gtest.h>
 
 #include <mutex>
 #include <vector>
 
-#include "hal/model_backend.h"
-#include "rt/core/alloc_guard.h"
-#include "rt/runtime/link_outage.h"
 #include "rt/runtime/runtime.h"
 #include "runtime_fixtures.h"
 
@@ -43,15 +39,7 @@ class ModeSink final : public hp::StateSink {
 
 rt::RuntimeConfig config(std::uint64_t ticks) { return rt::testing::lockstepConfig(ticks); }
 
-// Policies that hold half-sitting (so a hold and the plan agree).
-void standStill(std::uint64_t, hp::Policy& p) {
-  const auto hs = hal::halfSittingQ();
-  for (int k = 0; k < p.n_knots; ++k) {
-    std::copy(hs.begin(), hs.end(), p.qAt(k));
-    std::fill(p.vAt(k), p.vAt(k) + hp::kNv, 0.0);
-    for (int c = 0; c < p.nu; ++c) p.uAt(k)[c] = hs[static_cast<std::size_t>(hal::kJointQ0 + p.actuated[static_cast<std::size_t>(c)])];
-  }
-}
+using hrp2::rt::testing::standStill;
 
 struct OutageRun {
   std::vector<Tick> ticks;
@@ -154,73 +142,6 @@ TEST(RuntimeOutage, HalfSittingFallbackRampsThereWithinTheRateLimit) {
   for (int j = 0; j < hal::kNumJoints; ++j) {
     EXPECT_NEAR(r.ticks.back().q[static_cast<std::size_t>(j)], hs[static_cast<std::size_t>(j)], 1e-9) << j;
   }
-}
-
-TEST(RuntimeOutage, AScriptedLinkOutageLosesThePoliciesArrivingInIt) {
-  auto cfg = config(598);
-  cfg.outages.push_back({1000 * kMs, 500 * kMs});
-  const OutageRun r = run(cfg, INT64_MAX, INT64_MAX, standStill);
-  EXPECT_EQ(r.status.outage_policies_lost, 10u);  // 1.00 .. 1.45 s at 20 Hz
-  EXPECT_EQ(r.status.outage_states_lost, 100u);   // and no state goes out meanwhile (200 Hz)
-  // The first state after the window: the robot holds; the first policy
-  // after it (produced at 1.5 s) resumes on the next tick.
-  const std::int64_t hold = firstAfter(r.ticks, 995 * kMs, RuntimeMode::kHold);
-  EXPECT_EQ(hold, 1500 * kMs);
-  EXPECT_EQ(firstAfter(r.ticks, 995 * kMs, RuntimeMode::kTracking), 1505 * kMs);
-  EXPECT_EQ(r.status.watchdog.resumes, 1u);
-}
-
-// Hold, the resume check, the fallback's entry and its ramp run on the RT
-// thread too: no allocation and no page fault there either (1 kHz; lockstep,
-// so the outage lands the same way under an emulator).
-TEST(RuntimeOutage, HoldAndFallbackAllocateNothing) {
-  rt::SimClock clock;
-  hal::BackendContext ctx{&clock, kMs};
-  auto backend = hal::makeModelBackend("", ctx);
-  ASSERT_TRUE(backend.ok());
-  rt::testing::ScheduledSource src(clock, 20 * kMs);
-  rt::RuntimeConfig cfg = config(4000);
-  cfg.loop.period_ns = kMs;
-  cfg.loop.warmup_ticks = 200;
-  cfg.watchdog.fallback = rt::FallbackKind::kHalfSitting;
-  cfg.halfsit_ns = 500 * kMs;
-  cfg.outages.push_back({500 * kMs, 2600 * kMs});  // hold at 0.9 s, fallback at 2.5 s
-  rt::Runtime runtime(clock, *backend.value(), &src, nullptr, cfg);
-  ASSERT_TRUE(runtime.start().ok());
-  while (runtime.running()) rt::waitUntil(clock, INT64_MAX, 10 * kMs);
-  runtime.stop();
-  const auto s = runtime.status();
-  EXPECT_EQ(s.loop.ticks, 4000u);
-  EXPECT_EQ(s.watchdog.trips_stale, 1u);
-  EXPECT_EQ(s.watchdog.fallbacks, 1u);
-  EXPECT_EQ(s.mode, RuntimeMode::kFallback);  // policies came back at 3.1 s: no re-arm, it stays
-  EXPECT_EQ(s.outage_policies_lost, 130u);     // 2.6 s at 50 Hz
-  ASSERT_TRUE(rt::alloc_guard::interposed()) << "the allocation counting is not linked: nothing would be measured";
-  EXPECT_EQ(s.rt_allocations, 0u);
-  EXPECT_EQ(s.rt_frees, 0u);
-  rt::testing::expectNoPageFaultsAfterWarmup(s.loop);
-}
-
-TEST(LinkOutage, ParsesWindowsAndRefusesNonsense) {
-  auto w = rt::LinkOutage::parse("9.5:1000");
-  ASSERT_TRUE(w.ok());
-  EXPECT_EQ(w->from_ns, 9500 * kMs);
-  EXPECT_EQ(w->duration_ns, 1000 * kMs);
-  auto forever = rt::LinkOutage::parse("4:inf");
-  ASSERT_TRUE(forever.ok());
-  EXPECT_EQ(forever->duration_ns, INT64_MAX);
-  for (const char* bad : {"", "5", "x:100", "5:", "5:-1", "5:0", "-1:100", "5:100:3", "5:nan"}) {
-    EXPECT_FALSE(rt::LinkOutage::parse(bad).ok()) << bad;
-  }
-  rt::LinkOutage o;
-  ASSERT_TRUE(o.add(*w));
-  o.start(100 * kMs);
-  EXPECT_FALSE(o.down(9599 * kMs));
-  EXPECT_TRUE(o.down(9600 * kMs));
-  EXPECT_TRUE(o.down(10599 * kMs));
-  EXPECT_FALSE(o.down(10600 * kMs));
-  EXPECT_TRUE(o.stateLost(9590 * kMs, 10 * kMs));  // its answer would arrive in the window
-  EXPECT_EQ(o.statesLost(), 1u);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // Test sources and backends for the runtime tests.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <climits>
 #include <functional>
@@ -8,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "hal/hal.h"
+#include "hal/robot_description.h"
 #include "policy/link.h"
 #include "policy/wave_policy.h"
 #include "rt/core/clock.h"
@@ -50,6 +52,18 @@ inline RuntimeConfig lockstepConfig(std::uint64_t ticks) {
   cfg.loop.lock_memory = false;
   cfg.loop.max_ticks = ticks;
   return cfg;
+}
+
+// A ScheduledSource damage: policies that hold half-sitting (so a hold and the plan agree).
+inline void standStill(std::uint64_t, policy::Policy& p) {
+  const auto hs = hal::halfSittingQ();
+  for (int k = 0; k < p.n_knots; ++k) {
+    std::copy(hs.begin(), hs.end(), p.qAt(k));
+    std::fill(p.vAt(k), p.vAt(k) + policy::kNv, 0.0);
+    for (int c = 0; c < p.nu; ++c) {
+      p.uAt(k)[c] = hs[static_cast<std::size_t>(hal::kJointQ0 + p.actuated[static_cast<std::size_t>(c)])];
+    }
+  }
 }
 
 // Wave policies every `period_ns` on the runtime clock, except inside

@@ -1,7 +1,7 @@
 // Lockstep with a solver on another thread: the solver sees exactly the
 // measurement instants t_i = t_0 + i τ, its policy for t_i is in force from
 // the tick at t_i + τ, and two runs with random solver delays are identical.
-#include "rt/runtime/lockstep_cadence.h"
+#include "rt/robot/lockstep_cadence.h"
 
 #include <gtest/gtest.h>
 
@@ -11,8 +11,8 @@
 
 #include "policy/link.h"
 #include "policy/wave_policy.h"
-#include "rt/runtime/runtime.h"
-#include "runtime_fixtures.h"
+#include "rt/robot/robot.h"
+#include "tests/runtime/runtime_fixtures.h"
 
 namespace {
 
@@ -40,12 +40,13 @@ Trace runOnce(unsigned seed, std::int64_t lag_ns) {
   rt::testing::EchoBackend hal(clock);
   hp::InProcessLink link;
   TeeSink sink(link);
-  rt::RuntimeConfig cfg;
-  cfg.loop.period_ns = 5 * kMs;
-  cfg.loop.realtime = false;
-  cfg.loop.lock_memory = false;
-  cfg.loop.max_ticks = 300;
-  cfg.lockstep_lag_ns = lag_ns;
+  rt::RobotConfig cfg;
+  cfg.runtime.loop.period_ns = 5 * kMs;
+  cfg.runtime.loop.realtime = false;
+  cfg.runtime.loop.lock_memory = false;
+  cfg.runtime.loop.max_ticks = 300;
+  cfg.link.lockstep_lag_ns = lag_ns;
+  cfg.lockstep = true;
   Trace tr;
   std::atomic<bool> stop{false};
   std::thread solver([&] {
@@ -67,10 +68,11 @@ Trace runOnce(unsigned seed, std::int64_t lag_ns) {
       link.send(p);
     }
   });
-  rt::Runtime runtime(clock, hal, &link, &sink, cfg);
-  EXPECT_TRUE(runtime.start().ok());
-  while (runtime.running()) rt::waitUntil(clock, INT64_MAX, 10 * kMs);
-  runtime.stop();
+  rt::Robot robot(clock, hal, &link, &sink, /*answers_states=*/true, cfg);
+  EXPECT_TRUE(robot.start().ok());
+  while (robot.running()) rt::waitUntil(clock, INT64_MAX, 10 * kMs);
+  robot.stop();
+  EXPECT_TRUE(robot.status().link.lockstep);
   stop.store(true);
   link.close();
   solver.join();

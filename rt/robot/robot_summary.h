@@ -1,6 +1,6 @@
-// rt/runtime/runtime_summary.h — the robot's end-of-run numbers, said once.
+// rt/robot/robot_summary.h — the robot's end-of-run numbers, said once.
 //
-// Owns the list of (key, value) a run of rt::Runtime ends with: the keys of
+// Owns the list of (key, value) a robot's run ends with: the keys of
 // hrp2-rt's RTSUMMARY line (README "Binaries and their flags"; the in-process
 // robot puts the same ones, prefixed robot_, in hrp2-mpc's MPCSUMMARY), and
 // the human summary written from that same list, so the prose and the line
@@ -12,17 +12,17 @@
 
 #include "policy/validate.h"
 #include "rt/core/summary_line.h"
-#include "rt/runtime/runtime.h"
+#include "rt/robot/robot.h"
 
 namespace hrp2::rt {
 
 // `rate_hz` and `seconds`: the loop's rate and the clock time the run lasted.
-SummaryFields runtimeSummary(const RuntimeStatus& s, const policy::RejectCounters* rejects, double rate_hz,
-                             double seconds);
+SummaryFields robotSummary(const RobotStatus& s, const policy::RejectCounters* rejects, double rate_hz,
+                           double seconds);
 
 // The multi-line human summary ("hrp2-rt summary: ..."), from the fields of
-// runtimeSummary(); the HAL fault's detail (prose, not a field) from `s`.
-std::string humanSummary(const SummaryFields& f, const RuntimeStatus& s);
+// robotSummary(); the HAL fault's detail (prose, not a field) from `s`.
+std::string humanSummary(const SummaryFields& f, const RobotStatus& s);
 
 // "none" or "stale=2 non-finite=1": the refusals by reason, from the fields.
 std::string rejectsText(const SummaryFields& f);

@@ -7,15 +7,16 @@
 #include <string>
 #include <vector>
 
-#include "rt/runtime/runtime_summary.h"
+#include "rt/robot/robot_summary.h"
 
 namespace {
 
 namespace rt = hrp2::rt;
 namespace hp = hrp2::policy;
 
-rt::RuntimeStatus sample() {
-  rt::RuntimeStatus s;
+rt::RobotStatus sample() {
+  rt::RobotStatus robot;
+  rt::RuntimeStatus& s = robot.runtime;
   s.loop.ticks = 400;
   s.loop.overruns = 2;
   s.loop.minor_faults_after_warmup = 0;
@@ -36,7 +37,8 @@ rt::RuntimeStatus sample() {
   s.hal_fault.cause = hrp2::hal::FaultCause::kNoResponse;
   s.hal_fault.joint = 19;
   std::snprintf(s.hal_fault.detail, sizeof s.hal_fault.detail, "drive silent for 3 cycles");
-  return s;
+  robot.link.outage_policies_lost = 6;
+  return robot;
 }
 
 TEST(RuntimeSummary, KeepsTheFirstKeysInTheirOrderAndAddsOneKeyPerCount) {
@@ -44,7 +46,7 @@ TEST(RuntimeSummary, KeepsTheFirstKeysInTheirOrderAndAddsOneKeyPerCount) {
   rejects.count(hp::Reject::kStale);
   rejects.count(hp::Reject::kStale);
   rejects.count(hp::Reject::kNonFinite);
-  const rt::SummaryFields f = rt::runtimeSummary(sample(), &rejects, 200, 2.0);
+  const rt::SummaryFields f = rt::robotSummary(sample(), &rejects, 200, 2.0);
   // What tests/jitter, tests/hil and tests/runtime/cli_test.sh match on.
   const std::vector<std::string> first = {"ticks",       "overruns",     "wake_p50_us",  "wake_p99_us",  "wake_p999_us",
                                           "wake_max_us", "tick_p50_us",  "tick_p99_us",  "tick_p999_us", "tick_max_us",
@@ -79,13 +81,15 @@ TEST(RuntimeSummary, KeepsTheFirstKeysInTheirOrderAndAddsOneKeyPerCount) {
   EXPECT_EQ(*l->integer("hal_fault_joint"), 19);
   EXPECT_EQ(*l->text("hal_fault_cause"), "no-response");
   EXPECT_DOUBLE_EQ(*l->number("seconds"), 2.0);
+  EXPECT_EQ(*l->integer("outage_policies_lost"), 6);  // the link's gates' counters too
+  EXPECT_FALSE(*l->flag("lockstep"));
 }
 
 TEST(RuntimeSummary, TheProseSaysTheSameNumbers) {
   hp::RejectCounters rejects;
   rejects.count(hp::Reject::kStale);
-  const rt::RuntimeStatus s = sample();
-  const rt::SummaryFields f = rt::runtimeSummary(s, &rejects, 200, 2.0);
+  const rt::RobotStatus s = sample();
+  const rt::SummaryFields f = rt::robotSummary(s, &rejects, 200, 2.0);
   const std::string text = rt::humanSummary(f, s);
   EXPECT_EQ(text.find("{?"), std::string::npos) << text;
   // The phrases tests/hil/main_job.sh and tests/runtime/cli_test.sh read.
@@ -96,9 +100,9 @@ TEST(RuntimeSummary, TheProseSaysTheSameNumbers) {
   EXPECT_NE(text.find("HAL fault: joint 19 ("), std::string::npos) << text;
   EXPECT_NE(text.find("cause no-response: drive silent for 3 cycles"), std::string::npos) << text;
   // Nothing refused: "none".
-  const rt::SummaryFields clean = rt::runtimeSummary(rt::RuntimeStatus{}, nullptr, 200, 1.0);
+  const rt::SummaryFields clean = rt::robotSummary(rt::RobotStatus{}, nullptr, 200, 1.0);
   EXPECT_EQ(rt::rejectsText(clean), "none");
-  EXPECT_NE(rt::humanSummary(clean, rt::RuntimeStatus{}).find("RT allocations unmeasured"), std::string::npos);
+  EXPECT_NE(rt::humanSummary(clean, rt::RobotStatus{}).find("RT allocations unmeasured"), std::string::npos);
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
-// rt/runtime/link_outage.cpp — outage windows.
-#include "rt/runtime/link_outage.h"
+// rt/robot/link_outage.cpp — outage windows and the decorators that apply them.
+#include "rt/robot/link_outage.h"
+
+#include "rt/robot/lockstep_cadence.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -61,6 +63,24 @@ bool LinkOutage::stateLost(std::int64_t stamp_ns, std::int64_t answer_lag_ns) no
   if (!down(stamp_ns + answer_lag_ns)) return false;
   states_lost_.fetch_add(1, std::memory_order_relaxed);
   return true;
+}
+
+policy::SourceEvent OutageSource::next(policy::Policy& out, std::int64_t timeout_ns) {
+  const policy::SourceEvent ev = next_.next(out, timeout_ns);
+  if (ev.kind != policy::SourceEvent::Kind::kPolicy) return ev;
+  // Lockstep: the policy arrives at the tick it comes into force.
+  const std::int64_t arrival = cadence_ != nullptr ? cadence_->nextInstant(out.t_measured_ns) : clock_.nowNs();
+  if (outage_.policyLost(arrival)) return {policy::SourceEvent::Kind::kDropped, policy::Reject::kNone};
+  return ev;
+}
+
+void OutageSink::publish(const policy::RobotStateMsg& state) {
+  const std::int64_t answer_lag = cadence_ != nullptr ? cadence_->nextInstant(state.stamp_ns) - state.stamp_ns : 0;
+  if (outage_.stateLost(state.stamp_ns, answer_lag)) {
+    if (cadence_ != nullptr) cadence_->answered(state.stamp_ns);  // no answer is coming: time goes on
+    return;
+  }
+  next_.publish(state);
 }
 
 }  // namespace hrp2::rt

@@ -1,5 +1,5 @@
-// rt/runtime/runtime_summary.cpp — RTSUMMARY's fields and the prose written from them.
-#include "rt/runtime/runtime_summary.h"
+// rt/robot/robot_summary.cpp — RTSUMMARY's fields and the prose written from them.
+#include "rt/robot/robot_summary.h"
 
 #include "hal/robot_description.h"
 
@@ -12,9 +12,11 @@ std::string rejectKey(policy::Reject r) {
   return k;
 }
 
-SummaryFields runtimeSummary(const RuntimeStatus& s, const policy::RejectCounters* rejects, double rate_hz,
-                             double seconds) {
+SummaryFields robotSummary(const RobotStatus& robot, const policy::RejectCounters* rejects, double rate_hz,
+                           double seconds) {
   SummaryFields f;
+  const RuntimeStatus& s = robot.runtime;
+  const LinkGateStatus& link = robot.link;
   const WatchdogCounters& w = s.watchdog;
   // The keys of the first RTSUMMARY, in their order (scripts match on it).
   f.add("ticks", s.loop.ticks);
@@ -72,8 +74,8 @@ SummaryFields runtimeSummary(const RuntimeStatus& s, const policy::RejectCounter
   f.add("last_reject", policy::toString(s.receiver.last_reject));
   f.add("last_reject_index", s.receiver.last_reject_index);
   f.add("source_closed", s.receiver.source_closed);
-  f.add("outage_states_lost", s.outage_states_lost);
-  f.add("outage_policies_lost", s.outage_policies_lost);
+  f.add("outage_states_lost", link.outage_states_lost);
+  f.add("outage_policies_lost", link.outage_policies_lost);
   // The tick and its helpers.
   f.add("clamped_ticks", s.clamped_ticks);
   f.add("telemetry_dropped", s.telemetry_dropped);
@@ -88,6 +90,11 @@ SummaryFields runtimeSummary(const RuntimeStatus& s, const policy::RejectCounter
   f.add("est_no_anchor", s.est_no_anchor);
   f.add("est_without_imu", s.est_without_imu);
   f.add("est_without_ft", s.est_without_ft);
+  // The link's gates (rt/robot/link_gates.h).
+  f.add("lockstep", link.lockstep);
+  f.add("lockstep_requests", link.lockstep_requests);
+  f.add("lockstep_given_up", link.lockstep_given_up);
+  f.add("lockstep_repeats", link.lockstep_repeats);
   return f;
 }
 
@@ -103,7 +110,8 @@ std::string rejectsText(const SummaryFields& f) {
   return out.empty() ? "none" : out;
 }
 
-std::string humanSummary(const SummaryFields& f, const RuntimeStatus& s) {
+std::string humanSummary(const SummaryFields& f, const RobotStatus& robot) {
+  const RuntimeStatus& s = robot.runtime;
   const std::string* allocs = f.find("allocs");
   std::string out = f.expand(
       "hrp2-rt summary: {seconds} s at {rate_hz} Hz, {ticks} ticks, {overruns} overruns ({missed} missed periods)\n"
@@ -124,6 +132,7 @@ std::string humanSummary(const SummaryFields& f, const RuntimeStatus& s) {
       "clamped ticks {clamped_ticks}\n"
       "  estimator: touchdowns {est_touchdowns}, yaw slips {est_yaw_slips} (the feet turned on the floor), ticks with "
       "no foot anchoring {est_no_anchor}, without IMU {est_without_imu}, without F/T {est_without_ft}\n");
+
   if (const std::string* fault = f.find("hal_fault"); fault != nullptr && *fault == "1") {
     out += f.expand("  HAL fault: joint {hal_fault_joint} (") +
            (s.hal_fault.joint >= 0 && s.hal_fault.joint < hal::kNumJoints ? std::string(hal::joint(s.hal_fault.joint).name)

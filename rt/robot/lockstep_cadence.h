@@ -1,4 +1,4 @@
-// rt/runtime/lockstep_cadence.h — lockstep with a solver in another thread or process.
+// rt/robot/lockstep_cadence.h — lockstep with a solver in another thread or process.
 //
 // Owns the protocol that makes a simulated-time run with a real solver
 // repeat exactly, whatever the machine's load (the paper's section II-E
@@ -14,9 +14,10 @@
 // request too (the robot goes on with the plan it has, as it would on
 // hardware). If no answer comes within `give_up_real_ns` of real time (a
 // dead solver), the gate stops holding time until the next answer, counts
-// it, and the watchdog takes over in simulated time. The publisher thread asks shouldPublish();
-// the receiver reports answered(); the RT thread's clock asks allows().
-// All lock-free.
+// it, and the watchdog takes over in simulated time. The runtime knows none
+// of this: the decorators of rt/robot/lockstep_link.h around its link ask
+// shouldPublish() (the publisher's thread) and report answered() (the
+// receiver's); the RT thread's clock asks allows(). All lock-free.
 #pragma once
 
 #include <atomic>

@@ -1,5 +1,5 @@
-// rt/runtime/lockstep_cadence.cpp — measurement instants and the time gate.
-#include "rt/runtime/lockstep_cadence.h"
+// rt/robot/lockstep_cadence.cpp — measurement instants and the time gate.
+#include "rt/robot/lockstep_cadence.h"
 
 namespace hrp2::rt {
 
