@@ -119,6 +119,7 @@ int main(int argc, char** argv) {
 
   // Lockstep with a solver: the link's gates hold simulated time for each answer.
   rt::Robot robot(*clock, *backend.value(), (*policy_link)->policySource(), sink, (*policy_link)->answersStates(), *cfg);
+  if (Status st = robot.check(); !st) return fail(2, st.error().message);
   if (Status st = robot.start(); !st) return fail(3, st.error().message);
   for (const auto& w : robot.runtime().loop().setupReport().warnings) std::fprintf(stderr, "hrp2-rt: warning: %s\n", w.c_str());
   const double duration = opts.duration_s, rate = opts.rate_hz;

@@ -67,6 +67,10 @@ std::string statusLine(const RobotStatus& robot, const policy::RejectCounters* r
     line += " outage: " + std::to_string(robot.link.outage_states_lost) + " states, " +
             std::to_string(robot.link.outage_policies_lost) + " policies lost";
   }
+  if (const ImpairmentCounters& i = robot.link.impairment; i.lost + i.overflow + i.delayed > 0) {
+    line += " impairment: " + std::to_string(i.lost + i.overflow) + " policies lost, " + std::to_string(i.delayed) +
+            " delayed";
+  }
   if (s.receiver.last_reject != policy::Reject::kNone) {
     line += " (last refusal: " + std::string(policy::toString(s.receiver.last_reject));
     const int i = s.receiver.last_reject_index;

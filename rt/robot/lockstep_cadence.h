@@ -10,7 +10,8 @@
 //     (this is a TimeGate on the SimClock);
 // so the solver always sees exactly the states t_0, t_1, ... and its policy
 // for t_i is in force from the tick at t_i + τ, as on the robot with a lag
-// of τ (rounded up to the control period). A refused policy answers the
+// of τ (rounded up to the control period); with a RequestDelay, from
+// t_i + τ + d(t_i) (a link impairment's delay: the lag varies per request). A refused policy answers the
 // request too (the robot goes on with the plan it has, as it would on
 // hardware). If no answer comes within `give_up_real_ns` of real time (a
 // dead solver), the gate stops holding time until the next answer, counts
@@ -28,12 +29,24 @@
 
 namespace hrp2::rt {
 
+// How much later than τ the answer to one request comes into force (a link
+// impairment's delay, rt/robot/link_impairment.h): the lag varies per
+// request, t_{i+1} = the first tick at or after t_i + τ + d(t_i).
+class RequestDelay {
+ public:
+  virtual ~RequestDelay() = default;
+  virtual std::int64_t delayNs(std::int64_t request_ns) const noexcept = 0;
+};
+
 class LockstepCadence final : public TimeGate {
  public:
   // `start_ns`: the clock when the loop starts (its first tick is start + period).
+  // `delay` (optional): a per-request lag on top of τ.
+  static constexpr std::int64_t kGiveUpRealNs = 10'000'000'000;  // a dead solver: 10 s of real time
   LockstepCadence(std::int64_t lag_ns, std::int64_t period_ns, std::int64_t start_ns,
-                  std::int64_t give_up_real_ns = 10'000'000'000)
-      : lag_ns_(lag_ns), period_ns_(period_ns), first_tick_ns_(start_ns + period_ns), give_up_ns_(give_up_real_ns) {}
+                  std::int64_t give_up_real_ns = kGiveUpRealNs, const RequestDelay* delay = nullptr)
+      : lag_ns_(lag_ns), period_ns_(period_ns), first_tick_ns_(start_ns + period_ns), give_up_ns_(give_up_real_ns),
+        delay_(delay) {}
 
   // Publisher thread: true when the state stamped `stamp_ns` is the next
   // measurement instant (and then it becomes the outstanding request).
@@ -46,9 +59,11 @@ class LockstepCadence final : public TimeGate {
 
   std::int64_t lagNs() const noexcept { return lag_ns_; }
   std::int64_t requestNs() const noexcept { return request_ns_.load(std::memory_order_acquire); }
-  // The measurement instant after `request`: the first tick at or after request + lag.
+  // The measurement instant after `request`: the first tick at or after
+  // request + lag (+ the request's delay).
   std::int64_t nextInstant(std::int64_t request_ns) const noexcept {
-    const std::int64_t k = (lag_ns_ + period_ns_ - 1) / period_ns_;
+    const std::int64_t lag = lag_ns_ + (delay_ != nullptr ? delay_->delayNs(request_ns) : 0);
+    const std::int64_t k = (lag + period_ns_ - 1) / period_ns_;
     return request_ns + (k < 1 ? 1 : k) * period_ns_;
   }
   std::uint64_t requests() const noexcept { return requests_.load(std::memory_order_relaxed); }
@@ -65,6 +80,7 @@ class LockstepCadence final : public TimeGate {
 
  private:
   const std::int64_t lag_ns_, period_ns_, first_tick_ns_, give_up_ns_;
+  const RequestDelay* delay_;
   std::atomic<std::int64_t> request_real_ns_{0};  // real time the request went out
   mutable std::atomic<std::uint64_t> given_up_{0};
   std::atomic<std::int64_t> request_ns_{INT64_MIN};  // the outstanding measurement instant

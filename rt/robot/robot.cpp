@@ -19,7 +19,10 @@ Robot::Robot(Clock& clock, hal::Backend& hal, policy::PolicySource* source, poli
 
 Robot::~Robot() = default;
 
+Status Robot::check() const { return gates_.check(); }
+
 Status Robot::start() {
+  if (Status st = check(); !st) return st;
   gates_.start(clock_.nowNs());
   return runtime_->start();
 }

@@ -4,7 +4,8 @@
 // robot on the lockstep MuJoCo plant): from a clock, a HAL backend, the
 // link's policy source and state sink and a RobotConfig
 // (rt/robot/runtime_options.h), the link's time gates around the link
-// (link_gates.h: the lockstep cadence with a solver, scripted outages) and
+// (link_gates.h: the lockstep cadence with a solver, scripted outages, link
+// impairment) and
 // the Runtime on what they give. With the cadence on, every tick's state is
 // offered to it (it picks the measurement instants; state_every does not
 // apply). status() adds the gates' counters to the runtime's. The Runtime
@@ -42,7 +43,9 @@ class Robot {
 
   ~Robot();
 
-  // Anchors the gates at the clock's now and starts the runtime (Runtime::start).
+  // What the gates cannot do on this clock and link (LinkGates::check): a bad setting, kInvalid.
+  Status check() const;
+  // check(), then anchors the gates at the clock's now and starts the runtime (Runtime::start).
   Status start();
   void requestStop() noexcept;
   void stop();

@@ -95,6 +95,11 @@ SummaryFields robotSummary(const RobotStatus& robot, const policy::RejectCounter
   f.add("lockstep_requests", link.lockstep_requests);
   f.add("lockstep_given_up", link.lockstep_given_up);
   f.add("lockstep_repeats", link.lockstep_repeats);
+  f.add("impair_lost", link.impairment.lost);
+  f.add("impair_overflow", link.impairment.overflow);
+  f.add("impair_delayed", link.impairment.delayed);
+  f.add("impair_delay_mean_ms", link.impairment.delay_mean_ms, 2);
+  f.add("impair_delay_max_ms", link.impairment.delay_max_ms, 2);
   return f;
 }
 
@@ -132,7 +137,14 @@ std::string humanSummary(const SummaryFields& f, const RobotStatus& robot) {
       "clamped ticks {clamped_ticks}\n"
       "  estimator: touchdowns {est_touchdowns}, yaw slips {est_yaw_slips} (the feet turned on the floor), ticks with "
       "no foot anchoring {est_no_anchor}, without IMU {est_without_imu}, without F/T {est_without_ft}\n");
-
+  if (const std::string* l = f.find("lockstep"); l != nullptr && *l == "1") {
+    out += f.expand("  lockstep: {lockstep_requests} requests, {lockstep_repeats} repeated, given up on the solver "
+                    "{lockstep_given_up} times\n");
+  }
+  if (robot.link.impairment.lost + robot.link.impairment.overflow + robot.link.impairment.delayed > 0) {
+    out += f.expand("  link impairment: {impair_lost} policies lost ({impair_overflow} more to a full queue), "
+                    "{impair_delayed} delayed by {impair_delay_mean_ms} ms on average (max {impair_delay_max_ms} ms)\n");
+  }
   if (const std::string* fault = f.find("hal_fault"); fault != nullptr && *fault == "1") {
     out += f.expand("  HAL fault: joint {hal_fault_joint} (") +
            (s.hal_fault.joint >= 0 && s.hal_fault.joint < hal::kNumJoints ? std::string(hal::joint(s.hal_fault.joint).name)

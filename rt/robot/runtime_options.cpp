@@ -62,6 +62,10 @@ std::vector<CLI::Option*> bindRuntimeOptions(CLI::App& app, RuntimeOptions& o, R
                      "test: no policy reaches the robot during START_S:DURATION_MS (from the start; DURATION 'inf': "
                      "for good); repeatable"))
       ->take_all();
+  add(app.add_option("--link-impairment", o.link_impairment,
+                     "test: a congested link: each policy lost with probability P %, else reaching the robot D +- J ms "
+                     "later, in order (loss_pct=P,delay_ms=D,jitter_ms=J[,seed=S]; in lockstep the lag of each answer "
+                     "is tau + D +- J)"));
   add(app.add_flag("--auto-rearm", o.auto_rearm,
                    "leave fallback/damping when a fresh policy newer than the trip arrives (default: SIGUSR1 only)"));
   add(app.add_option("--max-policy-age-ms", o.max_policy_age_ms, "refuse policies computed from older measurements"))
@@ -99,6 +103,11 @@ Expected<RobotConfig> robotConfig(const RuntimeOptions& o) {
   }
   if (c.link.outages.size() > static_cast<std::size_t>(kMaxOutages)) {
     return bad("--link-outage: at most " + std::to_string(kMaxOutages) + " windows");
+  }
+  if (!o.link_impairment.empty()) {
+    auto imp = parseImpairment(o.link_impairment);
+    if (!imp) return bad(imp.error().message);
+    c.link.impairment = *imp;
   }
 
   r.loop.period_ns = static_cast<std::int64_t>(1e9 / o.rate_hz + 0.5);

@@ -3,8 +3,9 @@
 // Owns RuntimeOptions (everything the robot side is told: the loop's rate
 // and scheduling, the tracking mode, the watchdog's T1/T2, the fallback and
 // its half-sitting ramp, the automatic resume's bounds, auto re-arm, the
-// oldest policy accepted, the lockstep lag, scripted link outages, how
-// often states go out, the log), their one binding to a
+// oldest policy accepted, the lockstep lag, scripted link outages, link
+// impairment (rt/robot/link_impairment.h), how often states go out, the
+// log), their one binding to a
 // command line (bindRuntimeOptions, CLI11) and their one validation and
 // conversion (robotConfig: one error line, "--flag ...: why", code
 // kInvalid). hrp2-rt binds every flag; hrp2-mpc --link=inprocess binds the
@@ -51,6 +52,7 @@ struct RuntimeOptions {
   // The link's time gates (rt/robot/link_gates.h).
   double lockstep_lag_ms = 100.0;            // τ with a solver in lockstep
   std::vector<std::string> link_outages;     // START_S:DURATION_MS|inf, each
+  std::string link_impairment;               // loss_pct=P,delay_ms=D,jitter_ms=J[,seed=S]; empty: none
   // The publisher.
   int state_every = 1;
   std::string log_path;                      // CSV of every tick
@@ -76,7 +78,7 @@ struct RobotConfig {
 
 // The one validation and conversion: every check the flags' own ranges do
 // not make (T1 below T2, the names of the tracking mode and the fallback,
-// the outage texts), one error line.
+// the outage and impairment texts), one error line.
 Expected<RobotConfig> robotConfig(const RuntimeOptions& o);
 
 }  // namespace hrp2::rt

@@ -16,7 +16,7 @@
 // (the runtime's tick-done stamp), so the first tick to see a new plan is
 // always the next one: runs repeat exactly, whatever the machine's load.
 // What stands between it and the link (the lockstep cadence with a solver,
-// scripted outages: rt/robot/) decorates the source; the
+// scripted outages, impairment: rt/robot/) decorates the source; the
 // receiver only sees a policy, a timeout, or a policy lost on the way.
 #pragma once
 

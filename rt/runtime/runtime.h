@@ -13,7 +13,7 @@
 // prints or calls the link. Other threads talk to it only through atomics
 // (tracking mode, re-arm, stop) and read its counters for the status line.
 // What stands between it and the link in a test or a simulation (the
-// lockstep cadence, scripted outages) is assembled around the
+// lockstep cadence, scripted outages, impairment) is assembled around the
 // source and the sink outside it (rt/robot/robot.h); it sees a Clock, whose
 // gates it adds its receiver to, and no concrete clock type.
 #pragma once

@@ -43,3 +43,8 @@ set_tests_properties(hrp2_mpc_inprocess_robot_flags PROPERTIES LABELS mpc TIMEOU
 add_test(NAME hrp2_mpc_robot_flag_elsewhere COMMAND hrp2-mpc --link=dds --fallback=damping)
 set_tests_properties(hrp2_mpc_robot_flag_elsewhere PROPERTIES LABELS mpc
   PASS_REGULAR_EXPRESSION "^hrp2-mpc: --fallback is the in-process robot's \\(--link=inprocess\\); give it to hrp2-rt\n$")
+# ... a jittered link in lockstep (the lag of each answer τ + 10 ± 5 ms): tracked, delayed, standing.
+add_test(NAME hrp2_mpc_inprocess_jittered_link COMMAND hrp2-mpc --duration 1.5 --threads 2 --status off
+  --link-impairment=delay_ms=10,jitter_ms=5)
+set_tests_properties(hrp2_mpc_inprocess_jittered_link PROPERTIES LABELS mpc TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "\nMPCSUMMARY .* robot_mode=tracking .*robot_impair_lost=0 robot_impair_overflow=0 robot_impair_delayed=[1-9][0-9]* .*robot_fell=0")

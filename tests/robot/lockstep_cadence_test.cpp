@@ -5,14 +5,9 @@
 
 #include <gtest/gtest.h>
 
-#include <random>
 #include <thread>
-#include <vector>
 
-#include "policy/link.h"
-#include "policy/wave_policy.h"
-#include "rt/robot/robot.h"
-#include "tests/runtime/runtime_fixtures.h"
+#include "tests/robot/solver_thread.h"
 
 namespace {
 
@@ -20,62 +15,15 @@ namespace rt = hrp2::rt;
 namespace hp = hrp2::policy;
 constexpr std::int64_t kMs = 1'000'000;
 
-struct Trace {
-  std::vector<std::int64_t> solver_saw;     // stamps of the states the solver got
-  std::vector<std::uint64_t> active_seq;    // the policy in force in each of those states
-  std::vector<std::array<double, hp::kNq>> q;
-};
-
-class TeeSink final : public hp::StateSink {
- public:
-  explicit TeeSink(hp::InProcessLink& link) : link_(link) {}
-  void publish(const hp::RobotStateMsg& s) override { link_.publish(s); }
-
- private:
-  hp::InProcessLink& link_;
-};
+using Trace = rt::testing::SolverTrace;
 
 Trace runOnce(unsigned seed, std::int64_t lag_ns) {
-  rt::SimClock clock;
-  rt::testing::EchoBackend hal(clock);
-  hp::InProcessLink link;
-  TeeSink sink(link);
   rt::RobotConfig cfg;
-  cfg.runtime.loop.period_ns = 5 * kMs;
-  cfg.runtime.loop.realtime = false;
-  cfg.runtime.loop.lock_memory = false;
-  cfg.runtime.loop.max_ticks = 300;
+  cfg.runtime = rt::testing::lockstepConfig(300);
   cfg.link.lockstep_lag_ns = lag_ns;
   cfg.lockstep = true;
-  Trace tr;
-  std::atomic<bool> stop{false};
-  std::thread solver([&] {
-    std::mt19937 rng(seed);
-    std::uniform_int_distribution<int> delay_us(0, 3000);
-    std::uint64_t last = 0, seq = 0;
-    hp::RobotStateMsg s;
-    hp::Policy p;
-    while (!stop.load()) {
-      if (!link.waitNewer(last, s, 20 * kMs)) continue;
-      last = s.seq;
-      tr.solver_saw.push_back(s.stamp_ns);
-      tr.active_seq.push_back(s.active_policy_seq);
-      tr.q.push_back(s.q);
-      std::this_thread::sleep_for(std::chrono::microseconds(delay_us(rng)));  // "computing"
-      hp::makeWavePolicy({}, s.stamp_ns + lag_ns, 0, ++seq, p);
-      p.t_measured_ns = s.stamp_ns;
-      p.t_apply_ns = s.stamp_ns + lag_ns;
-      link.send(p);
-    }
-  });
-  rt::Robot robot(clock, hal, &link, &sink, /*answers_states=*/true, cfg);
-  EXPECT_TRUE(robot.start().ok());
-  while (robot.running()) rt::waitUntil(clock, INT64_MAX, 10 * kMs);
-  robot.stop();
-  EXPECT_TRUE(robot.status().link.lockstep);
-  stop.store(true);
-  link.close();
-  solver.join();
+  Trace tr = rt::testing::runAgainstSolver(cfg, seed, 3000);
+  EXPECT_TRUE(tr.status.link.lockstep);
   return tr;
 }
 

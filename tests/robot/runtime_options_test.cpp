@@ -53,7 +53,8 @@ TEST(RuntimeOptions, EveryFlagLandsInTheConfig) {
       parse({"--rate=500", "--clock=lockstep", "--duration=2", "--mode=reference", "--hold-after-ms=300",
              "--damp-after-ms=900", "--fallback=half-sitting", "--halfsit-s=1.5", "--no-auto-resume",
              "--resume-max-joint-rad=0.2", "--resume-max-tilt-rad=0.1", "--auto-rearm", "--max-policy-age-ms=250",
-             "--lockstep-lag-ms=40", "--link-outage", "4.5:1000", "9:inf", "--state-every=4", "--log=/tmp/x.csv",
+             "--lockstep-lag-ms=40", "--link-outage", "4.5:1000", "9:inf",
+             "--link-impairment=loss_pct=2,delay_ms=10,jitter_ms=5,seed=3", "--state-every=4", "--log=/tmp/x.csv",
              "--priority=70", "--cpu=1", "--no-mlock"});
   auto c = rt::robotConfig(o);
   ASSERT_TRUE(c) << c.error().message;
@@ -82,6 +83,10 @@ TEST(RuntimeOptions, EveryFlagLandsInTheConfig) {
   EXPECT_EQ(c->link.outages[0].from_ns, 4500 * kMs);
   EXPECT_EQ(c->link.outages[0].duration_ns, 1000 * kMs);
   EXPECT_EQ(c->link.outages[1].duration_ns, INT64_MAX);
+  EXPECT_EQ(c->link.impairment.loss_pct, 2.0);
+  EXPECT_EQ(c->link.impairment.delay_ms, 10.0);
+  EXPECT_EQ(c->link.impairment.jitter_ms, 5.0);
+  EXPECT_EQ(c->link.impairment.seed, 3u);
 }
 
 TEST(RuntimeOptions, OneErrorLineForWhatTheFlagsCannotCheckThemselves) {
@@ -98,6 +103,8 @@ TEST(RuntimeOptions, OneErrorLineForWhatTheFlagsCannotCheckThemselves) {
   EXPECT_EQ(error({"--link-outage=5"}).rfind("--link-outage '5': no ':'", 0), 0u);
   EXPECT_EQ(error({"--link-outage", "1:1", "2:1", "3:1", "4:1", "5:1", "6:1", "7:1", "8:1", "9:1"}),
             "--link-outage: at most 8 windows");
+  EXPECT_EQ(error({"--link-impairment=delay_ms=3,jitter_ms=4"}).rfind("--link-impairment: jitter_ms (4) must not exceed", 0),
+            0u);
   // What CLI11 checks is refused while parsing (hrp2-rt: exit 2, one line).
   EXPECT_THROW(parse({"--fallback=crane"}), CLI::ValidationError);
   EXPECT_THROW(parse({"--rate=5000"}), CLI::ValidationError);
@@ -105,8 +112,9 @@ TEST(RuntimeOptions, OneErrorLineForWhatTheFlagsCannotCheckThemselves) {
 
 TEST(RuntimeOptions, TheInProcessRobotTakesTheRobotsSettingsButNotTheProcesssOwn) {
   const rt::RuntimeOptions o = parse({"--fallback=damping", "--hold-after-ms=200", "--link-outage=3:500", "--auto-rearm",
-                                      "--max-policy-age-ms=500", "--rate=100"},
+                                      "--max-policy-age-ms=500", "--rate=100", "--link-impairment=delay_ms=10"},
                                      rt::RobotFlags::kInProcess);
+  EXPECT_EQ(o.link_impairment, "delay_ms=10");
   EXPECT_EQ(o.fallback, "damping");
   EXPECT_EQ(o.hold_after_ms, 200.0);
   EXPECT_EQ(o.link_outages, (std::vector<std::string>{"3:500"}));

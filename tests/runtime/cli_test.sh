@@ -55,6 +55,14 @@ expect 0 "RTSUMMARY .*mode=tracking resumes=1 resume_refused=0 fallbacks=0" -- -
 expect 0 "RTSUMMARY .*mode=fallback resumes=0 resume_refused=[1-9][0-9]* fallbacks=1" -- --clock=lockstep --duration=3 --policy=wave --link-outage=1:900 -q
 expect 0 "resumes=0 .*fallback=hold" -- --clock=lockstep --duration=3 --policy=wave --link-outage=1:600 --no-auto-resume -q
 
+# A congested link: bad settings are one line; half the wave's policies
+# lost (counted); a delay in lockstep needs a solver's cadence to carry it.
+expect 2 "jitter_ms \(5\) must not exceed delay_ms \(1\)" -- --link-impairment=delay_ms=1,jitter_ms=5
+expect 2 "--link-impairment: unknown argument 'lag_ms'" -- --link-impairment=lag_ms=3
+expect 2 "argument loss_pct=120 is outside \\[0, 100\\]" -- --link-impairment=loss_pct=120
+expect 0 "RTSUMMARY .*impair_lost=[1-9][0-9]* impair_overflow=0 impair_delayed=0 " -- --clock=lockstep --duration=2 --policy=wave --link-impairment=loss_pct=50 -q
+expect 2 "delay_ms/jitter_ms in lockstep need a solver link" -- --clock=lockstep --duration=1 --policy=wave --link-impairment=delay_ms=10
+
 # SIGTERM ends a wall-clock run with its summary and exit 0.
 $emu "$rt_bin" --policy=wave --no-rt --no-mlock -q > "$tmp/out" 2>&1 &
 pid=$!
