@@ -10,7 +10,7 @@ namespace fs = std::filesystem;
 
 LayerRules projectRules() {
   LayerRules r;
-  r.order = {"rt/core", "hal", "policy", "rt/estimator", "rt/runtime", "drivers", "offboard", "rt/app"};
+  r.order = {"rt/core", "hal", "policy", "rt/estimator", "rt/runtime", "rt/robot", "drivers", "offboard", "rt/app"};
   r.exceptions = {{"drivers/sim", "offboard/model", "drivers/sim also uses offboard/model, the MJCF it simulates"}};
   r.skip = {"tests"};
   return r;
