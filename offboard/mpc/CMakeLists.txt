@@ -4,6 +4,7 @@ include(${PROJECT_SOURCE_DIR}/offboard/solver/SolverArch.cmake)
 add_library(hrp2_mpc
   policy_export.cpp
   state_predictor.cpp
+  state_update.cpp
   mpc_loop.cpp
   cycle_log.cpp
   inprocess_robot.cpp

@@ -40,7 +40,7 @@ Expected<std::unique_ptr<CsvCycleLog>> CsvCycleLog::open(const std::string& path
     const std::string_view name = t.termName(i);
     std::fprintf(f, ",cost_%.*s", static_cast<int>(name.size()), name.data());
   }
-  std::fprintf(f, ",limit_excess_rad,error\n");
+  std::fprintf(f, ",update_gain,limit_excess_rad,error\n");
   return std::unique_ptr<CsvCycleLog>(new CsvCycleLog(f));
 }
 
@@ -58,7 +58,7 @@ void CsvCycleLog::write(const CycleReport& r, const MpcLoop& loop) {
     w += std::snprintf(buf + w, sizeof(buf) - static_cast<std::size_t>(w), ",%.6g", r.term_cost[i]);
   if (w > 0 && w < static_cast<int>(sizeof(buf)) - 2) {
     // The error text without commas or newlines.
-    w += std::snprintf(buf + w, sizeof(buf) - static_cast<std::size_t>(w), ",%.4f,", r.limit_excess_rad);
+    w += std::snprintf(buf + w, sizeof(buf) - static_cast<std::size_t>(w), ",%.4f,%.4f,", r.update_gain, r.limit_excess_rad);
     for (char c : r.error) {
       if (w >= static_cast<int>(sizeof(buf)) - 2) break;
       buf[w++] = (c == ',' || c == '\n') ? ';' : c;

@@ -85,7 +85,8 @@ int main(int argc, char** argv) {
   std::string actuation, link = "inprocess", tracking = "feedback", sim_args, csv_path, status = "auto", robot_log;
   std::vector<std::string> targets;
   double lag = 0.04, plant_lag = -1, duration = 5.0;
-  bool estimate_lag = false, no_state_update = false;
+  bool estimate_lag = false, no_state_update = false, no_knot_grid = false;
+  double state_update_tau = mpc::MpcConfig{}.state_update_tau_s;
   int iterations = 1, first_iterations = 10, threads = 0, skip = 1, knots = 0;
   double reg_floor = 0.01;
   app.add_option("--task", task_arg, "task file, or the name of a shipped task (" HRP2_TASK_DIR ")")->capture_default_str();
@@ -103,6 +104,12 @@ int main(int argc, char** argv) {
   app.add_flag("--estimate-lag", estimate_lag, "estimate tau online from the lags the robot reports");
   app.add_flag("--no-state-update", no_state_update,
                "start each cycle from the previous plan's state, not the measurement (paper Fig. 3b)");
+  app.add_option("--state-update-tau", state_update_tau,
+                 "time constant in s of the state update: the measurement enters the plan at this rate "
+                 "(0: the paper's update, the plan restarts from the measurement every cycle)")
+      ->capture_default_str()->check(CLI::Range(0.0, 10.0));
+  app.add_flag("--no-knot-grid", no_knot_grid,
+               "apply each policy at t_i + tau exactly instead of on the first policy's knot grid");
   app.add_option("--iterations", iterations, "solver iterations per measurement")->capture_default_str()->check(CLI::Range(1, 100));
   app.add_option("--first-iterations", first_iterations, "iterations on the first measurement")
       ->capture_default_str()->check(CLI::Range(1, 1000));
@@ -147,6 +154,8 @@ int main(int argc, char** argv) {
   cfg.lag_s = lag;
   cfg.estimate_lag = estimate_lag;
   cfg.state_update = !no_state_update;
+  cfg.state_update_tau_s = state_update_tau;
+  cfg.knot_grid = !no_knot_grid;
   cfg.iterations = iterations;
   cfg.first_iterations = first_iterations;
   cfg.solver.threads = threads;

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstring>
 
+#include "offboard/mpc/apply_time.h"
 #include "offboard/mpc/policy_export.h"
 #include "offboard/solver/mujoco_support.h"
 #include "offboard/solver/state_space.h"
@@ -41,6 +42,8 @@ MpcLoop::MpcLoop(task::TaskInstance& ti, const MpcConfig& c)
 Expected<std::unique_ptr<MpcLoop>> MpcLoop::create(task::TaskInstance& ti, const MpcConfig& config) {
   if (config.iterations < 1 || config.first_iterations < 1) return makeError("mpc: iterations must be at least 1");
   if (config.lag_s < 0 || config.lag_s > 1.0) return makeError("mpc: the expected lag must be in [0, 1] s");
+  if (!(config.state_update_tau_s >= 0 && config.state_update_tau_s <= 10.0))
+    return makeError("mpc: the state update's time constant must be in [0, 10] s");
   std::unique_ptr<MpcLoop> p(new MpcLoop(ti, config));
   const mjModel* m = ti.planning.model.get();
   if (Status st = checkPolicyLayout(m); !st) return st.error();
@@ -74,6 +77,7 @@ Expected<std::unique_ptr<MpcLoop>> MpcLoop::create(task::TaskInstance& ti, const
   if (p->kind_ == policy::ControlKind::kTorque)
     for (int a : ti.controls.actuator) p->is_torque_[static_cast<std::size_t>(a)] = 1;
   p->predictor_ = std::move(pred.value());
+  p->update_ = std::make_unique<StateUpdate>(m);
   auto d = model::makeData(m);
   if (!d) return d.error();
   p->d_ = std::move(d.value());
@@ -122,9 +126,18 @@ const CycleReport& MpcLoop::cycle(const policy::RobotStateMsg& msg, policy::Targ
   report_.task_time = static_cast<double>(msg.stamp_ns - t0_ns_) * 1e-9;
   if (lag_.observe(msg)) report_.lag_sample_s = lag_.lastSample();
   report_.tau_s = lag_.tau();
-  const auto lag_ns = static_cast<std::int64_t>(std::llround(report_.tau_s * 1e9));
+  const auto tau_ns = static_cast<std::int64_t>(std::llround(report_.tau_s * 1e9));
   report_.t_measured_ns = msg.stamp_ns;
-  report_.t_apply_ns = msg.stamp_ns + lag_ns;
+  report_.t_apply_ns = msg.stamp_ns + tau_ns;
+  if (cfg_.knot_grid && tau_ns > 0) {
+    if (!grid_set_) {
+      grid_origin_ns_ = report_.t_apply_ns;
+      grid_set_ = true;
+    }
+    const auto dt_ns = static_cast<std::int64_t>(std::llround(ti_.spec.dt * 1e9));
+    report_.t_apply_ns = applyTimeOnGrid(report_.t_apply_ns, grid_origin_ns_, dt_ns);
+  }
+  const std::int64_t lead_ns = report_.t_apply_ns - msg.stamp_ns;  // the prediction's horizon
   const double t_apply = static_cast<double>(report_.t_apply_ns - t0_ns_) * 1e-9;
 
   if (!started_) {
@@ -144,22 +157,27 @@ const CycleReport& MpcLoop::cycle(const policy::RobotStateMsg& msg, policy::Targ
   report_.phase = ti_.task->phase();
   report_.phase_name = ti_.task->phaseDef(report_.phase).name.c_str();
 
-  // Prediction over τ̄ with the previous policy. The robot executes it only
-  // while tracking: in hold (an outage, a trip) its targets are frozen and
-  // it is predicted to stay where it was measured, so the policy that ends
-  // the hold starts from where the robot stands.
+  // Prediction to t_apply with the previous policy, then the state update
+  // (state_update.h). The robot executes the policy only while tracking: in
+  // hold (an outage, a trip) its targets are frozen and it is predicted to
+  // stay where it was measured, so the policy that ends the hold starts
+  // from where the robot stands (the whole measurement, β = 1).
   const auto t_pred = Clock::now();
   x_pred_ = x_;
   const bool robot_tracks = msg.mode == policy::RuntimeMode::kTracking;
+  report_.update_gain = 1.0;
   if (have_policy_ && !cfg_.state_update) {
-    std::array<double, policy::kMaxControls> u_unused{};
-    policy::interpolateAt(policy_, report_.t_apply_ns, x_pred_.data(), x_pred_.data() + m->nq, u_unused.data(), nullptr);
+    report_.update_gain = 0.0;
+    update_->blend(policy_, report_.t_apply_ns, 0.0, x_pred_.data());
   } else if (have_policy_ && robot_tracks) {
-    if (Status st = predictor_->predict(&policy_, msg.stamp_ns, lag_ns, x_pred_.data()); !st) {
+    if (Status st = predictor_->predict(&policy_, msg.stamp_ns, lead_ns, x_pred_.data()); !st) {
       x_pred_ = x_;  // fall back to the measurement
       report_.error = st.error().message;
     }
+    report_.update_gain = stateUpdateGain(static_cast<double>(msg.stamp_ns - last_measured_ns_) * 1e-9, cfg_.state_update_tau_s);
+    update_->blend(policy_, report_.t_apply_ns, report_.update_gain, x_pred_.data());
   }
+  last_measured_ns_ = msg.stamp_ns;
   report_.predict_ms = msSince(t_pred);
 
   // Warm start (or a fresh problem), then the iterations.
@@ -236,7 +254,11 @@ Status MpcLoop::run(policy::StateSource& states, policy::PolicySink& sink, polic
     // The robot held still during the warm-up: the task clock starts now,
     // or time-based references (rate-limited targets, phases) would have run
     // ahead and the first policy would lunge to catch up.
-    if (superseded) t0_ns_ = newer.stamp_ns;
+    // The grid restarts with the next policy too (its knots are task time).
+    if (superseded) {
+      t0_ns_ = newer.stamp_ns;
+      grid_set_ = false;
+    }
     if (observer != nullptr) observer->onCycle(r, *this);
   }
   return {};

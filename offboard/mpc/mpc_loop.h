@@ -4,15 +4,18 @@
 // taken at t_i (from a policy::StateSource):
 //   1. apply the operator's new targets (policy::TargetSource) and the
 //      task's phase switches on x̂_i;
-//   2. predict the state at t_i + τ̄ by integrating the previous policy
-//      from x̂_i (state_predictor.h) while the robot tracks (in hold it is
-//      predicted to stay at x̂_i); τ̄ fixed, or estimated online from the
-//      lags the robot reports (lag_estimator.h);
-//   3. warm-start the solver by shifting its previous solution to start at
-//      t_i + τ̄ (the first cycle: a fresh problem and a few more iterations),
-//      then run the configured number of iterations (one by default: the
-//      real-time iteration scheme);
-//   4. emit the policy stamped t_measured = t_i, t_apply = t_i + τ̄ through
+//   2. choose t_apply: the first knot-grid instant at or after t_i + τ̄
+//      (apply_time.h; τ̄ fixed, or estimated online from the lags the robot
+//      reports, lag_estimator.h), and predict the state there by
+//      integrating the previous policy from x̂_i (state_predictor.h) while
+//      the robot tracks (in hold it is predicted to stay at x̂_i);
+//   3. blend that prediction into the previous plan's state at t_apply
+//      (state_update.h: the state update as a filter of time constant T),
+//      warm-start the solver by shifting its previous solution to start
+//      there by whole knots (the first cycle: a fresh problem and a few more
+//      iterations), then run the configured number of iterations (one by
+//      default: the real-time iteration scheme);
+//   4. emit the policy stamped t_measured = t_i, t_apply through
 //      a policy::PolicySink (a torque-driven solution as servo targets, see
 //      TorqueOutput), and report the cycle (timing split, cost by term, lag)
 //      to an observer (status line, CSV).
@@ -29,6 +32,7 @@
 
 #include "offboard/mpc/lag_estimator.h"
 #include "offboard/mpc/state_predictor.h"
+#include "offboard/mpc/state_update.h"
 #include "offboard/solver/ilqr.h"
 #include "offboard/task/task_instance.h"
 #include "policy/link.h"
@@ -55,9 +59,17 @@ struct MpcConfig {
   TorqueOutput torque_output = TorqueOutput::kServoTargets;
   double lag_s = 0.04;          // τ̄, or its initial value when estimated
   // State update (paper II-E, Fig. 3): each cycle starts from the
-  // measurement (predicted over τ̄). Off: from the previous plan's own
-  // state at t_apply, the measurement ignored (the paper's robot runs).
+  // measurement (predicted to t_apply), filtered into the previous plan's
+  // state with this time constant (state_update.h; 0: the paper's update,
+  // the plan restarts from the measurement every cycle). Off: from the
+  // previous plan's own state at t_apply, the measurement ignored (the
+  // paper's robot runs).
   bool state_update = true;
+  double state_update_tau_s = 0.1;
+  // Policies start on the knot grid of the first one (apply_time.h), so
+  // the warm start shifts by whole knots; off: t_apply = t_i + τ̄ exactly.
+  // Without state prediction (τ̄ = 0) t_apply is t_i either way.
+  bool knot_grid = true;
   bool estimate_lag = false;    // τ̄ from the robot's reported lags
   int iterations = 1;           // solver iterations per cycle
   int first_iterations = 10;    // on the first measurement (the robot holds until then)
@@ -70,7 +82,7 @@ struct CycleReport {
   std::uint64_t cycle = 0;         // 1, 2, ...
   std::uint64_t seq = 0;           // the policy's seq (0: none sent this cycle)
   std::int64_t t_measured_ns = 0;  // t_i
-  std::int64_t t_apply_ns = 0;     // t_i + τ̄
+  std::int64_t t_apply_ns = 0;     // the first knot-grid instant at or after t_i + τ̄
   double task_time = 0;            // s since the first measurement
   int phase = 0;
   const char* phase_name = "";
@@ -83,6 +95,7 @@ struct CycleReport {
   double solve_ms = 0;             // shift + iterations
   double cycle_ms = 0;             // measurement in -> policy out (this process's compute)
   double tau_s = 0;                // τ̄ used
+  double update_gain = 1;          // β of the state update (1: the measurement, 0: the plan's own state)
   double lag_sample_s = -1;        // the robot's newest reported lag (-1: none this cycle)
   std::uint64_t targets_applied = 0;
   double limit_excess_rad = 0;     // how far the plan's q* sank past a joint range (moved back in)
@@ -130,6 +143,7 @@ class MpcLoop {
   MpcConfig cfg_;
   std::unique_ptr<solver::Ilqr> solver_;
   std::unique_ptr<StatePredictor> predictor_;
+  std::unique_ptr<StateUpdate> update_;
   LagEstimator lag_;
   policy::ControlKind kind_;
   std::vector<double> k1_, k2_;  // servo gains of the 30 joints
@@ -140,6 +154,9 @@ class MpcLoop {
   bool have_policy_ = false;
   bool started_ = false;
   std::int64_t t0_ns_ = 0;
+  std::int64_t last_measured_ns_ = 0;  // the previous cycle's t_i
+  std::int64_t grid_origin_ns_ = 0;    // a knot instant of the first policy (apply_time.h)
+  bool grid_set_ = false;
   std::uint64_t seq_ = 0;
   std::uint64_t refusable_ = 0;
   CycleReport report_;

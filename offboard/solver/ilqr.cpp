@@ -155,7 +155,14 @@ Status Ilqr::shift(const double* x0, double t0) {
     const int i0 = std::min(i, N - 1), i1 = std::min(i + 1, N - 1);
     const double fu = i >= N - 1 ? 0.0 : f;
     for (int c = 0; c < nu; ++c) ur[c] = (1 - fu) * nominal_.uAt(i0)[c] + fu * nominal_.uAt(i1)[c];
-    const int ik = std::min(static_cast<int>(std::lround(s < 0 ? 0 : s)), N - 1);
+    // The gains of the knot interval holding the new knot's time, as the
+    // robot's policy evaluation holds them (policy/resample.h: zero-order
+    // hold on the knot grid). Rounding to the nearest knot instead gave the
+    // warm start a law the robot never executed whenever the shift was
+    // half a knot or more past a knot: at every switch the command stepped
+    // by (K_round - K_floor)(x0 ⊖ x_ref). The tolerance keeps a whole-knot
+    // shift that arrives as 1.9999999 knots on its knot.
+    const int ik = std::clamp(static_cast<int>(std::floor(s + 1e-6)), 0, N - 1);
     std::copy(bp_.K(ik), bp_.K(ik) + static_cast<std::ptrdiff_t>(nu) * ndx,
               K_ref_.data() + static_cast<std::ptrdiff_t>(k) * nu * ndx);
     if (k == 0) {

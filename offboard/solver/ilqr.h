@@ -18,8 +18,11 @@
 //      the cheapest accepted one of the first round that has any wins.
 // λ follows regularization.h (decrease on acceptance, increase otherwise).
 // shift() warm-starts a new horizon from the previous solution moved in
-// time (states interpolated on the manifold, controls linearly, gains held)
-// and rolled out with its feedback from the new initial state.
+// time (states interpolated on the manifold, controls linearly, gains held
+// per knot interval as the robot holds them) and rolled out with its
+// feedback from the new initial state: its first control is the previous
+// policy's law at the new start (a robot executing that policy commands it
+// there), so a shift by itself puts no step in the command at a policy switch.
 // Everything is allocated in create(); iterate() and shift() do not
 // allocate. One Ilqr is used by one thread at a time.
 #pragma once

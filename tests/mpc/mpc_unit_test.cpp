@@ -2,18 +2,26 @@
 //   lag estimation; torque plans as servo targets reproduce the planned
 //   torque through the servo law; the state prediction, on the position
 //   task with one 20 ms step, reproduces the solver's own first step;
-//   exported policies pass the runtime's validation. Cost: ~1 s.
+//   exported policies pass the runtime's validation; apply times on the
+//   knot grid; the state update's filter (its rate does not depend on how
+//   often it runs, its blend from the plan to the measurement) and, on the
+//   loop, each plan starting on the knot grid where the filter puts it.
+//   Cost: ~1 s.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
+#include "offboard/mpc/apply_time.h"
 #include "offboard/mpc/lag_estimator.h"
+#include "offboard/mpc/mpc_loop.h"
 #include "offboard/mpc/policy_export.h"
 #include "offboard/mpc/state_predictor.h"
+#include "offboard/mpc/state_update.h"
 #include "offboard/solver/ilqr.h"
 #include "offboard/task/planning_model.h"
 #include "offboard/task/task_instance.h"
+#include "policy/resample.h"
 #include "policy/state_difference.h"
 #include "policy/validate.h"
 
@@ -213,6 +221,152 @@ TEST(PolicyExport, ExportedPoliciesPassTheRuntimesValidation) {
   convertToServoTargets(k1.data(), k2.data(), nullptr, p);
   v = policy::validate(p, t_meas + 1'000'000, limits, 0, 0);
   EXPECT_TRUE(v.ok()) << "servo-target policy refused: " << policy::toString(v.reason) << " at " << v.index;
+}
+
+TEST(ApplyTime, EveryPolicyStartsOnTheFirstPolicysKnotGridAtOrAfterItsExpectedLag) {
+  const std::int64_t dt = 20'000'000, origin = 5'000'000'000 + 40'000'000;
+  for (const std::int64_t tau : {15'000'000LL, 30'000'000LL, 40'000'000LL}) {
+    for (std::int64_t t_i = 4'000'000'000; t_i < 6'000'000'000; t_i += 5'000'000) {
+      const std::int64_t t = applyTimeOnGrid(t_i + tau, origin, dt);
+      EXPECT_GE(t, t_i + tau);
+      EXPECT_LT(t, t_i + tau + dt);
+      EXPECT_EQ((t - origin) % dt, 0) << "t_i " << t_i << " tau " << tau;
+    }
+  }
+  EXPECT_EQ(applyTimeOnGrid(origin, origin, dt), origin);
+  EXPECT_EQ(applyTimeOnGrid(123, origin, 0), 123);  // no grid
+}
+
+TEST(StateUpdate, TheMeasurementEntersThePlanAtARateThatDoesNotDependOnTheCycle) {
+  EXPECT_EQ(stateUpdateGain(0.03, 0.0), 1.0);  // T = 0: the paper's update
+  EXPECT_EQ(stateUpdateGain(0.0, 0.1), 0.0);   // no time passed: nothing new
+  EXPECT_NEAR(stateUpdateGain(0.1, 0.1), 1.0 - std::exp(-1.0), 1e-15);
+  // What is left of a deviation after 60 ms, in cycles of 10, 15, 20 or 30 ms.
+  const double left = 1.0 - stateUpdateGain(0.06, 0.1);
+  for (const int n : {6, 4, 3, 2}) {
+    const double b = stateUpdateGain(0.06 / n, 0.1);
+    EXPECT_NEAR(std::pow(1.0 - b, n), left, 1e-12) << n << " cycles";
+  }
+}
+
+// A policy of two knots 20 ms apart standing in `x` (the planning model's layout).
+policy::Policy standingPolicy(const mjModel* m, const std::vector<double>& x) {
+  policy::Policy p;
+  p.resize(2, hal::kNumJoints);
+  for (int k = 0; k < 2; ++k) {
+    p.knot_ns[static_cast<std::size_t>(k)] = 1'000'000'000 + k * 20'000'000LL;
+    std::copy(x.begin(), x.begin() + m->nq, p.qAt(k));
+    std::copy(x.begin() + m->nq, x.end(), p.vAt(k));
+  }
+  p.t_apply_ns = p.knot_ns[0];
+  return p;
+}
+
+TEST(StateUpdate, TheBlendGoesFromThePlansStateToTheMeasurement) {
+  auto ti = task::loadTaskInstance(task::shippedTaskPath("upper_body_reaching"));
+  ASSERT_TRUE(ti) << ti.error().message;
+  const mjModel* m = ti->planning.model.get();
+  const std::vector<double> plan = *task::settledHalfSitting(ti->spec.model, ti->spec.dt);
+  const policy::Policy p = standingPolicy(m, plan);
+  // The measurement: the base turned 0.2 rad about z, a joint 0.1 rad off, every velocity 0.5 off.
+  std::vector<double> meas = plan;
+  const double yaw = 0.2, c = std::cos(yaw / 2), sz = std::sin(yaw / 2);
+  const double* pq = plan.data() + 3;
+  double* mq = meas.data() + 3;  // q_plan * (cos, 0, 0, sin): a turn in the base frame
+  mq[0] = pq[0] * c - pq[3] * sz;
+  mq[1] = pq[1] * c + pq[2] * sz;
+  mq[2] = pq[2] * c - pq[1] * sz;
+  mq[3] = pq[3] * c + pq[0] * sz;
+  const std::size_t knee = static_cast<std::size_t>(hal::kJointQ0 + *hal::jointIndex("RLEG_JOINT3"));
+  meas[knee] += 0.1;
+  for (int i = 0; i < m->nv; ++i) meas[static_cast<std::size_t>(m->nq + i)] += 0.5;
+  StateUpdate update(m);
+  const std::int64_t t = p.knot_ns[0] + 10'000'000;
+  std::vector<double> x = meas;
+  update.blend(p, t, 1.0, x.data());
+  EXPECT_EQ(x, meas);  // β = 1: the measurement itself
+  x = meas;
+  update.blend(p, t, 0.0, x.data());
+  EXPECT_EQ(x, plan);  // β = 0: the plan's own state
+  x = meas;
+  update.blend(p, t, 0.25, x.data());
+  EXPECT_NEAR(x[knee], plan[knee] + 0.025, 1e-12);
+  for (int i = 0; i < m->nv; ++i) EXPECT_NEAR(x[static_cast<std::size_t>(m->nq + i)], plan[static_cast<std::size_t>(m->nq + i)] + 0.125, 1e-12);
+  double rot[3], norm = 0;
+  policy::subQuat(x.data() + 3, plan.data() + 3, rot);
+  for (int i = 0; i < 4; ++i) norm += x[static_cast<std::size_t>(3 + i)] * x[static_cast<std::size_t>(3 + i)];
+  EXPECT_NEAR(std::sqrt(norm), 1.0, 1e-12);
+  EXPECT_NEAR(rot[0], 0.0, 1e-12);
+  EXPECT_NEAR(rot[1], 0.0, 1e-12);
+  EXPECT_NEAR(rot[2], 0.25 * yaw, 1e-12);  // a quarter of the turn
+}
+
+// Two cycles of upper-body reaching 30 ms apart with τ̄ = 30 ms (1.5
+// knots), the second measured with the whole robot yawing on its hip-yaw
+// servos (the fast mode of issue 20). The second policy must start on the
+// first one's knot grid, at or after t_i + τ̄, from the blend by β of the
+// first policy's state there toward the measurement predicted there.
+void secondPlanStartsWhereTheFilterPutsIt(double state_update_tau_s) {
+  auto ti = task::loadTaskInstance(task::shippedTaskPath("upper_body_reaching"));
+  ASSERT_TRUE(ti) << ti.error().message;
+  MpcConfig cfg;
+  cfg.lag_s = 0.03;
+  cfg.first_iterations = 3;
+  cfg.state_update_tau_s = state_update_tau_s;
+  cfg.solver.threads = 2;
+  auto loop = MpcLoop::create(*ti, cfg);
+  ASSERT_TRUE(loop) << loop.error().message;
+  const mjModel* m = ti->planning.model.get();
+  const std::vector<double> x0 = *task::settledHalfSitting(ti->spec.model, ti->spec.dt);
+  policy::RobotStateMsg msg;
+  msg.seq = 1;
+  msg.stamp_ns = 1'000'000'000;
+  msg.mode = policy::RuntimeMode::kTracking;
+  std::copy(x0.begin(), x0.begin() + m->nq, msg.q.begin());
+  std::copy(x0.begin() + m->nq, x0.end(), msg.v.begin());
+  const std::int64_t apply1 = (*loop)->cycle(msg, nullptr).t_apply_ns;
+  const policy::Policy first = (*loop)->policy();
+  msg.seq = 2;
+  msg.stamp_ns += 30'000'000;
+  msg.v[5] += 0.5;  // the base yaws, the hips yaw back: the feet stay
+  msg.v[static_cast<std::size_t>(hal::kJointV0 + *hal::jointIndex("RLEG_JOINT0"))] -= 0.5;
+  msg.v[static_cast<std::size_t>(hal::kJointV0 + *hal::jointIndex("LLEG_JOINT0"))] -= 0.5;
+  const CycleReport& r = (*loop)->cycle(msg, nullptr);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_EQ(apply1, 1'030'000'000);  // the first policy lays the grid down
+  EXPECT_EQ((r.t_apply_ns - apply1) % 20'000'000, 0);
+  EXPECT_GE(r.t_apply_ns, msg.stamp_ns + 30'000'000);
+  EXPECT_LT(r.t_apply_ns, msg.stamp_ns + 50'000'000);
+  const double beta = state_update_tau_s > 0 ? -std::expm1(-0.03 / state_update_tau_s) : 1.0;
+  EXPECT_NEAR(r.update_gain, beta, 1e-12);
+  // The measurement predicted to the switch with the first policy, then filtered.
+  std::vector<double> x(msg.q.begin(), msg.q.end());
+  x.insert(x.end(), msg.v.begin(), msg.v.end());
+  auto pred = StatePredictor::create((*loop)->predictor().model());
+  ASSERT_TRUE(pred);
+  ASSERT_TRUE((*pred)->predict(&first, msg.stamp_ns, r.t_apply_ns - msg.stamp_ns, x.data()));
+  const std::vector<double> predicted = x;
+  StateUpdate(m).blend(first, r.t_apply_ns, beta, x.data());
+  const policy::Policy& second = (*loop)->policy();
+  ASSERT_EQ(second.knot_ns[0], r.t_apply_ns);
+  double off_prediction = 0;
+  for (int i = 0; i < m->nq; ++i) EXPECT_NEAR(second.qAt(0)[i], x[static_cast<std::size_t>(i)], 1e-12) << "q " << i;
+  for (int i = 0; i < m->nv; ++i) {
+    EXPECT_NEAR(second.vAt(0)[i], x[static_cast<std::size_t>(m->nq + i)], 1e-12) << "v " << i;
+    off_prediction = std::max(off_prediction, std::abs(second.vAt(0)[i] - predicted[static_cast<std::size_t>(m->nq + i)]));
+  }
+  // The paper's update starts from the prediction itself; the filter from
+  // part of the way there (the yaw rate mostly left to the robot's gains).
+  if (beta == 1.0) {
+    EXPECT_EQ(off_prediction, 0.0);
+  } else {
+    EXPECT_GT(off_prediction, 0.1);
+  }
+}
+
+TEST(StateUpdate, TheLoopStartsEachPlanOnTheKnotGridWhereTheFilterPutsIt) {
+  secondPlanStartsWhereTheFilterPutsIt(MpcConfig{}.state_update_tau_s);
+  secondPlanStartsWhereTheFilterPutsIt(0.0);  // the paper's state update
 }
 
 }  // namespace
