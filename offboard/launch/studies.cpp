@@ -107,17 +107,28 @@ class Studies {
     md << "\n## 2. State update (Fig. 3): upper-body reaching, τ = τ̄ = 100 ms, discontinuity of the 4 left-arm controls\n\n"
        << "| cycles start from | switches | mean \\|Δu\\| at a switch (mrad) | max at a switch | mean other ticks | switch / other "
           "| hand error (cm) | tracking RMS (cm) | fell |\n|---|---|---|---|---|---|---|---|---|\n";
-    for (bool su : {true, false}) {
-      const std::string dir = su ? "state_update_on" : "state_update_off";
+    // The filtered state update (the default, offboard/mpc/state_update.h),
+    // the paper's (T = 0: every cycle restarts from the measurement), none.
+    struct Variant {
+      const char* dir;
+      const char* label;
+      const char* what;  // for stdout
+    };
+    const Variant variants[] = {
+        {"state_update_on", "the measurement, filtered into the plan (state update, T = 0.1 s)", "on"},
+        {"state_update_paper", "the measurement (the paper's state update, T = 0)", "paper"},
+        {"state_update_off", "the previous plan (no state update)", "off"}};
+    for (const Variant& v : variants) {
+      const std::string dir = v.dir;
       Row r = run("upper_body", dir, [&](RunRequest& q) {
         q.spec.lag_ms = 100;
-        if (!su) scenario::setKey(q.spec.solver, "state_update", "false");
+        if (dir == "state_update_off") scenario::setKey(q.spec.solver, "state_update", "false");
+        if (dir == "state_update_paper") scenario::setKey(q.spec.solver, "state_update_tau", "0");
         q.spec.switch_jumps = judge::JointRange{23, 26};
       });
-      md << "| " << (su ? "the measurement (state update)" : "the previous plan (no state update)") << " | " << jumpCells(r, false)
-         << " | " << hand(r) << " | " << (r.outcome ? fixed(r.outcome->verdict.metrics.tracking_rms_cm, 2) : "—") << " | "
-         << fell(r) << " |\n";
-      std::printf("state update %s: %s hand_error_cm=%s\n", su ? "on" : "off", jumpText(r).c_str(), hand(r).c_str());
+      md << "| " << v.label << " | " << jumpCells(r, false) << " | " << hand(r) << " | "
+         << (r.outcome ? fixed(r.outcome->verdict.metrics.tracking_rms_cm, 2) : "—") << " | " << fell(r) << " |\n";
+      std::printf("state update %s: %s hand_error_cm=%s\n", v.what, jumpText(r).c_str(), hand(r).c_str());
     }
     figures("state_update_on", "state_update_off", "fig_state_update", "with state update|without state update",
             "upper-body reaching, policy lag 100 ms");

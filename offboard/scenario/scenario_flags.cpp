@@ -15,6 +15,8 @@ const std::vector<FlagDef>& solverFlags() {
       {"threads", FlagType::kNumber, "--threads", "", 0, 256, {}},
       {"state_update", FlagType::kBool, "", "--no-state-update", 0, 0, {}},
       {"estimate_lag", FlagType::kBool, "--estimate-lag", "", 0, 0, {}},
+      {"state_update_tau", FlagType::kNumber, "--state-update-tau", "", 0, 10, {}},
+      {"knot_grid", FlagType::kBool, "", "--no-knot-grid", 0, 0, {}},
   };
   return defs;
 }
