@@ -11,7 +11,7 @@
 #                    shipped identified model; RUN_PLANT=nominal, RUN_MODEL=identify|nominal|FILE; a live view
 #                    opens with a display (VIEW=0: off)
 #   make hil         the paper's experiments, lockstep and wall clock (RESULT lines)
-#   make hil-repeat  each wall-clock experiment RUNS times (20) on both plants: pass rates
+#   make hil-repeat  each wall-clock experiment RUNS times (20) on both plants: pass rates (BUSY=1: beside a busy loop)
 #   make studies     the paper's studies, tables in out/studies/studies.md (STUDIES=12345: and the lag sweep)
 #   make soak        10 min at 1 kHz beside cyclictest (SOAK_SECONDS)
 #   make bench       benchmarks (RESULT lines)
@@ -113,11 +113,13 @@ hil: build
 
 # Pass rates: every wall-clock experiment RUNS times on both plants, and
 # whole-body over CAN (RESULT pass-rate lines; not part of make test: time).
+# BUSY=1: with one busy loop competing for the cores (a machine not idle).
+BUSY ?= 0
 hil-repeat: build
 	$(LAUNCH) run upper_body whole_body multi_contact --clock wallclock --plant nominal,realistic --model auto \
-	  --repeat $(RUNS) --out out/hil-repeat
+	  --repeat $(RUNS) --busy $(BUSY) --out out/hil-repeat$(if $(filter-out 0,$(BUSY)),-busy$(BUSY))
 	$(LAUNCH) run whole_body --clock wallclock --robot can --plant nominal,realistic --model auto --repeat $(RUNS) \
-	  --out out/hil-repeat/can
+	  --busy $(BUSY) --out out/hil-repeat$(if $(filter-out 0,$(BUSY)),-busy$(BUSY))/can
 
 # The paper's studies (state prediction, state update, tracking modes,
 # model mismatch) in lockstep: out/studies/studies.md and figures;

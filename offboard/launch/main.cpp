@@ -80,6 +80,8 @@ void addRunOptions(CLI::App& cmd, RunArgs& a) {
   cmd.add_option("--tau-ms", a.tau_ms, "the solver's expected lag (default: the lag)");
   cmd.add_option("--seed", a.seeds, "the plant's seed, an axis: 3 | 1,2 | 1:10:1");
   cmd.add_option("--repeat", a.axes.repeat, "run each combination N times (pass rates)")->check(CLI::Range(1, 1000));
+  cmd.add_option("--busy", a.opt.busy, "N busy loops competing for the cores during every run (tag busy=N)")
+      ->check(CLI::Range(0, 64));
   cmd.add_option("--duration", a.duration, "seconds (default: the scenario's)");
   cmd.add_option("--tracking", a.tracking, "feedback | feedforward | reference")->check(CLI::IsMember({"feedback", "feedforward", "reference"}));
   cmd.add_option("--sim", a.sim, "more plant keys k=v,... (drivers/sim)");

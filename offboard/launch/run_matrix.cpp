@@ -8,6 +8,7 @@
 #include <map>
 
 #include "offboard/csv/csv_table.h"
+#include "offboard/launch/busy_load.h"
 #include "offboard/launch/identify.h"
 #include "offboard/scenario/scenario_flags.h"
 
@@ -189,6 +190,7 @@ Expected<std::vector<MatrixRun>> expandAxes(const Axes& ax, const MatrixOptions&
       }
       req->out_dir = single ? opt.out_root : opt.out_root + "/" + dir;
       req->report_only = opt.report_only;
+      if (opt.busy > 0) req->extra_tags.emplace_back("busy", std::to_string(opt.busy));
       runs.push_back(MatrixRun{std::move(req.value()), std::nullopt, ""});
     }
   }
@@ -264,7 +266,10 @@ int runMatrix(std::vector<MatrixRun>& runs, const MatrixOptions& opt, const Bina
       std::fprintf(log, "  %s\n", commandText(plan->robot.argv).c_str());
       continue;
     }
+    std::optional<BusyLoad> load;
+    if (opt.busy > 0) load.emplace(opt.busy);
     auto o = runOnce(r.request, bin, log);
+    load.reset();
     if (!o) {
       r.error = o.error().message;
       std::fprintf(log, "  did not run: %s\n", r.error.c_str());

@@ -48,6 +48,7 @@ struct MatrixOptions {
   bool dry_run = false;   // print each run's command lines, start nothing
   bool figures = false;   // each run's figures into its folder (tests/pictures/figures.sh: gnuplot)
   std::string identify_root;  // identified models (default: OUT_ROOT/identify)
+  int busy = 0;           // busy loops beside every run (busy_load.h), tagged busy=N
 };
 
 struct MatrixRun {

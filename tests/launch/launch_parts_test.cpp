@@ -1,16 +1,18 @@
 // tests/launch/launch_parts_test.cpp — what the launcher starts and how:
 // the command lines of a run, DDS domain leases, child processes, and
 // hrp2-launch stopped by SIGINT mid-run (it stops its children, reports
-// their ends and exits 130).
+// their ends and exits 130), the busy loops of --busy.
 #include <gtest/gtest.h>
 
 #include <signal.h>
+#include <time.h>
 
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <thread>
 
+#include "offboard/launch/busy_load.h"
 #include "offboard/launch/child_process.h"
 #include "offboard/launch/domain_lease.h"
 #include "offboard/launch/run_matrix.h"
@@ -151,6 +153,29 @@ TEST(RunMatrix, PassRatesGroupRunsThatDifferOnlyBySeedOrRepeat) {
   ASSERT_EQ(lines.size(), 1u);
   EXPECT_EQ(lines[0], "RESULT pass-rate scenario=whole_body mode=lockstep plant=nominal robot=sim model=nominal runs=3 passed=2 "
                       "worst_hand_cm=2.50 worst_feet_cm=0.30 worst_drift_cm=-");
+}
+
+// The process's CPU time over `wall` of sleeping in this thread.
+double cpuSecondsWhileSleeping(std::chrono::milliseconds wall) {
+  timespec a{}, b{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &a);
+  std::this_thread::sleep_for(wall);
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &b);
+  return static_cast<double>(b.tv_sec - a.tv_sec) + 1e-9 * static_cast<double>(b.tv_nsec - a.tv_nsec);
+}
+
+// Relative, not absolute: a loop that spins burns CPU time while this
+// thread sleeps (a good part of the wall time even on a loaded machine),
+// and none once the load is gone.
+TEST(BusyLoad, ItsLoopsBurnCpuWhileTheyLiveAndStopWithIt) {
+  const auto wall = std::chrono::milliseconds(300);
+  double busy = 0;
+  {
+    BusyLoad load(1);
+    busy = cpuSecondsWhileSleeping(wall);
+  }
+  const double idle = cpuSecondsWhileSleeping(wall);
+  EXPECT_GT(busy, 10 * idle + 0.01) << "busy " << busy << " s, idle " << idle << " s";
 }
 
 TEST(DomainLease, TwoRunsNeverShareADomainAndAFreedOneIsFreeAgain) {
