@@ -49,6 +49,16 @@ foreach(_s IN ITEMS upper_body whole_body multi_contact)
   set_tests_properties(hil_${_s}_realistic_identified_lockstep PROPERTIES FIXTURES_REQUIRED identified_realistic)
 endforeach()
 
+# The nominal robot on the wall clock: the stiff position-servoed HRP-2 on
+# the solver's own model, real time on two cores (lags 18-35 ms cross the
+# ones upper-body reaching failed at before the state update was filtered,
+# issue 20), and the upper-body reaching on make run's robot beside it.
+foreach(_s IN ITEMS upper_body whole_body)
+  hrp2_hil_test(hil_${_s}_wallclock ${_s} LABELS "hil;wallclock" SERIAL ARGS --clock wallclock)
+endforeach()
+hrp2_hil_test(hil_upper_body_realistic_identified_wallclock upper_body LABELS "hil;wallclock" SERIAL
+  ARGS --clock wallclock --plant realistic --model ${_shipped})
+
 # The realistic robot on the wall clock, the solver on the model shipped in
 # offboard/model/identified/realistic.yaml (identified on this plant by the
 # command in its header; tests/sysid's sysid_shipped_model_matches_the_plant
