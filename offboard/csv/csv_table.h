@@ -2,7 +2,7 @@
 //
 // Owns how every tool reads the files the others write: hrp2-rt's tick log,
 // hrp2-mpc's cycle log, the simulator's ground truth, target schedules and
-// identification logs (hrp2-hil-eval, hrp2-render, hrp2-sysid), and the
+// identification logs (hrp2-launch's judge, hrp2-render, hrp2-sysid), and the
 // comma-separated numbers of a --target flag. The format: a header row that
 // names the columns, then one row of cells per line, split on ',' (the
 // project's files never quote), each cell trimmed of spaces and a '\r';

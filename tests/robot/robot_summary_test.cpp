@@ -92,7 +92,8 @@ TEST(RuntimeSummary, TheProseSaysTheSameNumbers) {
   const rt::SummaryFields f = rt::robotSummary(s, &rejects, 200, 2.0);
   const std::string text = rt::humanSummary(f, s);
   EXPECT_EQ(text.find("{?"), std::string::npos) << text;
-  // The phrases tests/hil/main_job.sh and tests/runtime/cli_test.sh read.
+  // The human summary keeps the phrases an operator (and tests/runtime/cli_test.sh) reads;
+  // programs read RTSUMMARY (rt/core/summary_line.h).
   EXPECT_NE(text.find("trips stale=3 exhausted=0 peer-lost=1 fault=0"), std::string::npos) << text;
   EXPECT_NE(text.find("policies accepted 77, rejected stale=1, spliced 0, max lag 41.5 ms"), std::string::npos) << text;
   EXPECT_NE(text.find("automatic resumes 2 "), std::string::npos) << text;

@@ -4,8 +4,9 @@
 # sensors for the mass, then the hanging excitation for K1, K2 (with each
 # joint's dry friction and the command latency fitted beside them).
 # identified on: plant=realistic (seed=1), hrp2-sysid at commit a8cfea2
-# command: bash tests/hil/identify.sh plant=realistic out/identify --build build
-#   (then this file is out/identify/gains.yaml with these lines on top)
+# command: build/offboard/sysid/hrp2-sysid flow --sim plant=realistic --out out/identify
+#   (then this file is out/identify/gains.yaml with these lines on top; the
+#   flow was tests/hil/identify.sh at a8cfea2, which called the same program)
 # judged against the plant's truth (hrp2-sysid judge; only the judge reads it):
 #   RESULT identify plant=realistic gains_max_error_pct=11.45 gains_mean_error_pct=1.51 mass_error_pct=0.14
 # make run, make hil and the realistic wall-clock tests plan on it
