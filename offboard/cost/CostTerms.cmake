@@ -7,6 +7,7 @@ include(${PROJECT_SOURCE_DIR}/offboard/solver/SolverArch.cmake)
 add_library(hrp2_cost_terms
   ${CMAKE_CURRENT_LIST_DIR}/frame_terms.cpp
   ${CMAKE_CURRENT_LIST_DIR}/capture_point_term.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/foothold_term.cpp
   ${CMAKE_CURRENT_LIST_DIR}/joint_terms.cpp)
 target_include_directories(hrp2_cost_terms PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hrp2_cost_terms PUBLIC mujoco::mujoco)

@@ -23,6 +23,11 @@ void CapturePointTerm::captureInitial(const mjModel* m, mjData* d, TermParams& p
   p.ref.assign(1, std::sqrt(g / std::max(z - floor_z, 0.05)));
 }
 
+void CapturePointTerm::followContacts(const PhaseContacts& plan, TermParams& p) const {
+  if (!followsSchedule()) return;
+  p.target = {plan.support_centre[0], plan.support_centre[1], 0.0};
+}
+
 void CapturePointTerm::capturePoint(const mjModel* m, mjData* d, const TermParams& p, double* xi, double* centre,
                                     double* jc) const {
   const int nv = m->nv;
@@ -35,7 +40,7 @@ void CapturePointTerm::capturePoint(const mjModel* m, mjData* d, const TermParam
     xi[i] = com[i] + cd / omega;
     double s = 0;
     for (int site : sites_) s += d->site_xpos[3 * site + i];
-    centre[i] = sites_.empty() ? 0.0 : s / static_cast<double>(sites_.size());
+    centre[i] = sites_.empty() ? rt::at(p.target, i) : s / static_cast<double>(sites_.size());
   }
 }
 

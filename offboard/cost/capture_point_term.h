@@ -8,7 +8,11 @@
 // mean(J_site,xy) (the term ∂(J_c v)/∂q is dropped, Gauss-Newton style) and
 // ∂r/∂dv = J_c,xy / ω, with J_c from mj_jacSubtreeCom. ω is fixed at
 // construction, or (omega <= 0) taken from the CoM height at task start
-// (captureInitial stores it in the parameters).
+// (captureInitial stores it in the parameters). Without support sites the
+// term follows a contact schedule: the centre is the phase's planned one
+// (the mean of its support limbs' footholds, PhaseContacts::support_centre,
+// kept in the parameters' target by followContacts), fixed, so ∂r/∂dq is
+// J_c,xy alone.
 #pragma once
 
 #include <vector>
@@ -23,6 +27,8 @@ class CapturePointTerm final : public Term {
                    double omega, Norm norm);
   void residual(const TermContext& c, const TermParams& p, double* r, double* J) const override;
   void captureInitial(const mjModel* m, mjData* d, TermParams& p) const override;
+  void followContacts(const PhaseContacts& plan, TermParams& p) const override;
+  bool followsSchedule() const noexcept { return sites_.empty(); }
   double omega(const TermParams& p) const noexcept { return omega_ > 0 ? omega_ : (p.ref.empty() ? 3.47 : p.ref[0]); }
 
   // ξ_xy and the support centre for reporting/tests (stages computed);

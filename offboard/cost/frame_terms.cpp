@@ -29,11 +29,14 @@ void SitePlacementTerm::captureInitial(const mjModel* /*m*/, mjData* d, TermPara
 }
 
 void SitePlacementTerm::residual(const TermContext& c, const TermParams& p, double* r, double* J) const {
+  placementResidual(c, site_, rot_scale_, p.ref.data(), p.ref.data() + 3, r, J);
+}
+
+void placementResidual(const TermContext& c, int site, double rot_scale, const double* p0, const double* R0, double* r,
+                       double* J) {
   const int nv = c.m->nv;
-  const double* x = c.d->site_xpos + 3 * site_;
-  const double* R = c.d->site_xmat + 9 * site_;
-  const double* p0 = p.ref.data();
-  const double* R0 = p.ref.data() + 3;
+  const double* x = c.d->site_xpos + 3 * site;
+  const double* R = c.d->site_xmat + 9 * site;
   for (int i = 0; i < 3; ++i) r[i] = x[i] - p0[i];
   double E[9];  // R0ᵀ R
   for (int i = 0; i < 3; ++i)
@@ -44,17 +47,17 @@ void SitePlacementTerm::residual(const TermContext& c, const TermParams& p, doub
     }
   double th[3];
   so3Log(E, th);
-  for (int i = 0; i < 3; ++i) r[3 + i] = rot_scale_ * th[i];
+  for (int i = 0; i < 3; ++i) r[3 + i] = rot_scale * th[i];
   if (J == nullptr) return;
   double* jacr = c.scratch;  // 3 x nv
-  mj_jacSite(c.m, c.d, J, jacr, site_);
+  mj_jacSite(c.m, c.d, J, jacr, site);
   double Ji[9], M[9];  // M = rot_scale Jr⁻¹(θ) Rᵀ
   so3RightJacobianInverse(th, Ji);
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
       double s = 0;
       for (int k = 0; k < 3; ++k) s += Ji[3 * i + k] * R[3 * j + k];
-      M[3 * i + j] = rot_scale_ * s;
+      M[3 * i + j] = rot_scale * s;
     }
   double* Jr = J + 3 * nv;
   for (int i = 0; i < 3; ++i)

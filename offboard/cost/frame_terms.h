@@ -11,6 +11,8 @@
 //                        body vertical (torso, waist).
 // Jacobians are analytic from mj_jacSite on the dq block: jacp for
 // positions; for orientations Jr⁻¹(log R0ᵀR) Rᵀ jacr and -[R e_z]× jacr.
+// placementResidual() is the placement residual on its own, for terms
+// whose reference placement moves (foothold_term.h).
 #pragma once
 
 #include <array>
@@ -18,6 +20,11 @@
 #include "offboard/cost/term.h"
 
 namespace hrp2::cost {
+
+// r = (p - p0, rot_scale log(R0ᵀ R)) (6) of `site`, and its Jacobian
+// (6 x nv, when J is not null; c.scratch: 3 nv).
+void placementResidual(const TermContext& c, int site, double rot_scale, const double* p0, const double* R0, double* r,
+                       double* J);
 
 class SitePositionTerm final : public Term {
  public:

@@ -1,8 +1,8 @@
 // offboard/cost/so3.h — rotation helpers for orientation residuals.
 //
 // Owns the small SO(3) algebra the frame terms need, on row-major 3x3
-// matrices as MuJoCo stores xmat: the log map (rotation vector of R) and the
-// inverse of the right Jacobian, Jr⁻¹(θ), with which the derivative of
+// matrices as MuJoCo stores xmat: the log map (rotation vector of R), the
+// exp map (its inverse), the inverse of the right Jacobian, Jr⁻¹(θ), with which the derivative of
 // log(R0ᵀ R) under a body-frame rotation φ is Jr⁻¹(log(R0ᵀR)) φ.
 // Header-only and allocation-free.
 #pragma once
@@ -35,6 +35,22 @@ inline void so3Log(const double* R, double* th) noexcept {
   }
   const double s = angle / (2.0 * std::sin(angle));
   for (int i = 0; i < 3; ++i) th[i] = s * v[i];
+}
+
+// R = exp(θ) (Rodrigues), row-major.
+inline void so3Exp(const double* th, double* R) noexcept {
+  const double t2 = th[0] * th[0] + th[1] * th[1] + th[2] * th[2];
+  const double t = std::sqrt(t2);
+  // a = sin t / t, b = (1 - cos t) / t², by their series near 0.
+  const double a = t < 1e-6 ? 1.0 - t2 / 6.0 : std::sin(t) / t;
+  const double b = t < 1e-6 ? 0.5 - t2 / 24.0 : (1.0 - std::cos(t)) / t2;
+  const double W[9] = {0, -th[2], th[1], th[2], 0, -th[0], -th[1], th[0], 0};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      double w2 = 0;
+      for (int k = 0; k < 3; ++k) w2 += W[3 * i + k] * W[3 * k + j];
+      R[3 * i + j] = (i == j ? 1.0 : 0.0) + a * W[3 * i + j] + b * w2;
+    }
 }
 
 // Jr⁻¹(θ) = I + ½[θ]× + (1/|θ|² - (1 + cos|θ|) / (2 |θ| sin|θ|)) [θ]×², row-major.

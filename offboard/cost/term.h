@@ -20,6 +20,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include "offboard/cost/contact_plan.h"
 #include "offboard/cost/norm.h"
 
 namespace hrp2::cost {
@@ -33,6 +34,9 @@ struct TermParams {
   double t_from = 0;
   double speed = 0;
   std::vector<double> ref;         // a term's own reference (initial placement, posture), sized at set-up
+  // The span of the phase these parameters belong to, on the task clock
+  // (set by the task when the phase's start is known): a swing's progress.
+  double phase_t0 = 0, phase_t1 = 0;
 
   // The target in force at time t.
   std::array<double, 3> targetAt(double t) const noexcept;
@@ -81,6 +85,9 @@ class Term {
   // Called once at task start with the initial state's stages computed:
   // terms whose reference is "the initial placement" record it in p.
   virtual void captureInitial(const mjModel* /*m*/, mjData* /*d*/, TermParams& /*p*/) const {}
+  // A task with a contact schedule: once per phase, after captureInitial,
+  // terms that follow the schedule take that phase's plan into p.
+  virtual void followContacts(const PhaseContacts& /*plan*/, TermParams& /*p*/) const {}
 
  private:
   std::string name_;

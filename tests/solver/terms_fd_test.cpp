@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "offboard/cost/capture_point_term.h"
+#include "offboard/cost/foothold_term.h"
 #include "offboard/cost/frame_terms.h"
 #include "offboard/cost/joint_terms.h"
 #include "offboard/solver/fd_dynamics.h"
@@ -150,6 +151,60 @@ TEST(CostTerms, AnalyticJacobiansMatchFiniteDifferences) {
     std::fill(d->qvel, d->qvel + m->nv, 0.0);
     mj_fwdVelocity(m, d);
     checkJacobian(m, d, cpt, {}, u, 1e-6, Columns::kDqOnly);
+  }
+}
+
+// The foothold term (a contact schedule's limb) in stance, mid-swing
+// (its reference turning and lifting) and free, and the capture point
+// that follows the schedule (a fixed planned support centre).
+TEST(CostTerms, ContactScheduleTermsJacobiansMatchFiniteDifferences) {
+  Fixture f = load(testing::kToyBipedXml);
+  const mjModel* m = f.model.get();
+  mjData* d = f.data.get();
+  std::mt19937 rng(11);
+  const int rsole = mj_name2id(m, mjOBJ_SITE, "rsole");
+  const cost::Norm quad{};
+  std::vector<double> u(static_cast<std::size_t>(m->nu), 0.3);
+  for (int trial = 0; trial < 5; ++trial) {
+    randomState(m, d, rng);
+    cost::FootholdTerm foot("right", m, rsole, 0, 0.3, quad);
+    cost::LimbPlan plan;
+    plan.mode = cost::ContactMode::kSwing;
+    plan.from.p = {0.01, -0.1, 0.0};
+    plan.to.p = {0.25, -0.08, 0.02};
+    const double yaw = 0.4, c = std::cos(yaw), sn = std::sin(yaw);
+    plan.to.R = {c, -sn, 0, sn, c, 0, 0, 0, 1};
+    plan.height = 0.05;
+    cost::PhaseContacts pc;
+    pc.limbs = {plan};
+    cost::TermParams fp;
+    foot.captureInitial(m, d, fp);  // stance where it is: zero residual
+    {
+      std::vector<double> scratch(static_cast<std::size_t>(cost::TermContext::kScratchPerNv * m->nv)), r(6);
+      cost::TermContext cc{m, d, u.data(), scratch.data()};
+      foot.residual(cc, fp, r.data(), nullptr);
+      for (double x : r) EXPECT_NEAR(x, 0.0, 1e-12);
+    }
+    foot.followContacts(pc, fp);
+    fp.phase_t0 = -0.3;  // the knot's time (0) a little past the swing's middle
+    fp.phase_t1 = 0.5;
+    checkJacobian(m, d, foot, fp, u, 1e-5);
+    pc.limbs[0].mode = cost::ContactMode::kStance;
+    foot.followContacts(pc, fp);
+    checkJacobian(m, d, foot, fp, u, 1e-5);
+    pc.limbs[0].mode = cost::ContactMode::kFree;
+    foot.followContacts(pc, fp);
+    checkJacobian(m, d, foot, fp, u, 1e-12);
+
+    cost::CapturePointTerm cpt("capture_point", m, 1, {}, 3.47, quad);
+    cost::TermParams cp;
+    pc.support_centre = {0.05, 0.08};
+    cpt.followContacts(pc, cp);
+    EXPECT_EQ(cp.target[1], 0.08);
+    checkJacobian(m, d, cpt, cp, u, 1e-6, Columns::kDvOnly);
+    std::fill(d->qvel, d->qvel + m->nv, 0.0);
+    mj_fwdVelocity(m, d);
+    checkJacobian(m, d, cpt, cp, u, 1e-6, Columns::kDqOnly);
   }
 }
 
