@@ -34,6 +34,30 @@ void useEulerWithJointDamping(mjModel* m) {
   }
 }
 
+int stabiliseServos(mjModel* m) {
+  auto d = model::makeData(m);
+  if (!d) return 0;
+  mjData* dd = d->get();
+  mj_resetData(m, dd);
+  mj_forward(m, dd);
+  const double h = m->opt.timestep;
+  int changed = 0;
+  for (int a = 0; a < m->nu; ++a) {
+    const double* bias = m->actuator_biasprm + mjNBIAS * a;
+    if (m->actuator_biastype[a] != mjBIAS_AFFINE || bias[1] >= 0 || m->actuator_trntype[a] != mjTRN_JOINT) continue;
+    const int dof = m->jnt_dofadr[m->actuator_trnid[2 * a]];
+    const double gear = m->actuator_gear[6 * a];
+    const double k1 = -bias[1] * gear * gear;
+    const double k2 = m->dof_damping[dof] - bias[2] * gear * gear;
+    const double inertia = dd->qM[m->dof_Madr[dof]];
+    const double need = (h * h * k1 - 2 * h * k2) / 4;
+    if (inertia >= need) continue;
+    m->dof_armature[dof] += 1.25 * need - inertia;
+    ++changed;
+  }
+  return changed;
+}
+
 Status keepContacts(mjModel* m, const std::vector<std::string>& geoms) {
   std::vector<bool> keep(static_cast<std::size_t>(m->ngeom), false);
   for (const std::string& name : geoms) {
@@ -59,7 +83,10 @@ Expected<model::Hrp2Model> loadPlanningModel(const ModelSpec& spec, double dt) {
       m->actuator_ctrlrange[2 * a + 1] *= spec.effort_scale;
     }
   }
-  if (spec.integrator == "euler") useEulerWithJointDamping(m);
+  if (spec.integrator == "euler") {
+    useEulerWithJointDamping(m);
+    stabiliseServos(m);
+  }
   if (!spec.contacts.empty()) {
     if (Status st = keepContacts(m, spec.contacts); !st) return st.error();
   }
@@ -72,7 +99,7 @@ Expected<model::Hrp2Model> loadPlanningModel(const ModelSpec& spec, double dt) {
 Expected<std::vector<double>> settledHalfSitting(const ModelSpec& spec, double dt, double seconds) {
   ModelSpec pos = spec;
   pos.actuation = model::Actuation::kPosition;
-  auto hm = loadPlanningModel(pos, dt);
+  auto hm = loadPlanningModel(pos, std::min(dt, 0.02));
   if (!hm) return hm.error();
   const mjModel* m = hm->model.get();
   auto d = model::makeData(m);

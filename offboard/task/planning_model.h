@@ -11,6 +11,11 @@
 // from the actuator's bias into the joint's damping: the same force law,
 // stable at 20 ms (h K1 ≤ 2 K2 + 4 I / h holds with K2 = K1 / 100), except
 // that the servo's force limit no longer clips the damping part.
+// That bound is the knot spacing's: a knot spacing longer than 20 ms (the
+// stepping task's 25 ms) leaves it for the lightest servos (the grippers:
+// 5 against 4.8 at 25 ms), so stabiliseServos() gives such a joint the
+// armature that keeps its servo stable, with a quarter of margin (in the
+// planning copy only; nothing changes at 20 ms).
 // Torque-driven copies bound the torques at effort_scale times the effort
 // limits (model.effort_scale). The identified model (model.gains, or
 // hrp2-mpc --gains: servo gains and mass scale) reaches every copy through
@@ -30,12 +35,20 @@ model::ModelOptions modelOptions(const ModelSpec& spec, double dt);
 Expected<model::Hrp2Model> loadPlanningModel(const ModelSpec& spec, double dt);
 // The Euler lever on a compiled model (see the header note).
 void useEulerWithJointDamping(mjModel* m);
+// Every position servo (affine bias on a joint) whose Euler step is
+// unstable, h² K1 > 4 I + 2 h K2 (K2 in the joint's damping, I the mass
+// matrix's diagonal at qpos0), gets armature up to 1.25 (h² K1 − 2 h K2) / 4.
+// Returns how many joints it changed. After useEulerWithJointDamping.
+int stabiliseServos(mjModel* m);
 // Only the named geoms collide (ModelSpec::contacts); an unknown name is an error.
 Status keepContacts(mjModel* m, const std::vector<std::string>& geoms);
 
 // x = (qpos, qvel) of the robot in half-sitting after `seconds` standing on
 // its position servos in the planning copy of `spec`'s scene (so contacts
-// carry the weight at the planning model's own penetration).
+// carry the weight at the planning model's own penetration), stepped at
+// dt but at most 20 ms: at 25 ms the robot standing on all 30 servos
+// bounces off the softened floor and falls (the torque-driven copy at
+// 25 ms, held by the solver, stands).
 Expected<std::vector<double>> settledHalfSitting(const ModelSpec& spec, double dt, double seconds = 4.0);
 
 }  // namespace hrp2::task

@@ -41,7 +41,10 @@ Expected<TaskInstance> makeTaskInstance(TaskSpec spec) {
       model::makeServoDriven(mm, a, gainsOf(a));
       ti.servo_held.push_back(a);
     }
-    if (spec.model.integrator == "euler") useEulerWithJointDamping(mm);  // their K2 into joint damping
+    if (spec.model.integrator == "euler") {
+      useEulerWithJointDamping(mm);  // their K2 into joint damping
+      stabiliseServos(mm);
+    }
     const int nu = ti.controls.nu(), ndx = 2 * m->nv + m->na;
     ti.K0.assign(static_cast<std::size_t>(nu * ndx), 0.0);
     for (int i = 0; i < nu; ++i) {

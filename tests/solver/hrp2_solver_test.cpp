@@ -3,6 +3,9 @@
 //     differences, standing in contact (~0.2 s);
 //   - the policy's state difference is mj_differentiatePos on this model;
 //   - model.contacts keeps the named geoms' collisions only;
+//   - the planning copy's servos stay stable under Euler at the knot
+//     spacing: untouched at 20 ms, the lightest given armature at 25 ms;
+//     the settled half-sitting stands for both;
 //   - cost decreases on the whole-body reaching task (N = 25, ~1 s);
 //   - solved open-loop over a 2 s horizon (100 knots, FD every 2nd knot),
 //     the right hand ends within 2 cm of a reachable target and the capture
@@ -113,6 +116,37 @@ TEST(PlanningModel, ContactsKeepOnlyTheNamedGeoms) {
   auto bad = task::loadPlanningModel(spec, 0.02);
   ASSERT_FALSE(bad);
   EXPECT_NE(bad.error().message.find("no_such_geom"), std::string::npos) << bad.error().message;
+}
+
+// A servo under Euler is stable while h² K1 <= 4 I + 2 h K2: at 20 ms
+// every one of the 30 is (nothing changes for the paper's tasks); at
+// 25 ms the grippers were not, and get the armature that makes them.
+TEST(PlanningModel, ServosStayStableUnderEulerAtTheKnotSpacing) {
+  task::ModelSpec spec;
+  spec.actuation = model::Actuation::kPosition;
+  for (const double dt : {0.02, 0.025}) {
+    auto raw = model::loadHrp2(task::modelOptions(spec, dt));
+    ASSERT_TRUE(raw) << raw.error().message;
+    mjModel* m = raw->model.get();
+    task::useEulerWithJointDamping(m);
+    std::vector<double> armature(m->dof_armature, m->dof_armature + m->nv);
+    const int changed = task::stabiliseServos(m);
+    if (dt == 0.02) {
+      EXPECT_EQ(changed, 0);
+    } else {
+      EXPECT_GT(changed, 0);
+      for (const char* j : {"RARM_JOINT6", "LARM_JOINT6"}) {
+        const int dof = m->jnt_dofadr[mj_name2id(m, mjOBJ_JOINT, j)];
+        EXPECT_GT(m->dof_armature[dof], armature[static_cast<std::size_t>(dof)]) << j;
+      }
+    }
+    EXPECT_EQ(task::stabiliseServos(m), 0) << "stable after one pass";
+    // The settled start state stands (at 25 ms it is settled at 20 ms:
+    // on all 30 servos at 25 ms the robot bounces off the floor).
+    auto x = task::settledHalfSitting(spec, dt);
+    ASSERT_TRUE(x);
+    EXPECT_GT((*x)[2], 0.6) << "dt " << dt;
+  }
 }
 
 TEST(Hrp2Solver, PolicyStateDifferenceIsMjDifferentiatePos) {
