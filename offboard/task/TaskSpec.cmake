@@ -11,6 +11,8 @@ find_package(yaml-cpp REQUIRED)
 file(GLOB _hrp2_term_families CONFIGURE_DEPENDS ${CMAKE_CURRENT_LIST_DIR}/terms/*.cpp)
 add_library(hrp2_task_spec
   ${CMAKE_CURRENT_LIST_DIR}/task_parser.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/schedule_parser.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/contact_schedule.cpp
   ${CMAKE_CURRENT_LIST_DIR}/yaml_reader.cpp
   ${CMAKE_CURRENT_LIST_DIR}/term_types.cpp
   ${CMAKE_CURRENT_LIST_DIR}/term_builder.cpp

@@ -10,12 +10,15 @@
 
 namespace hrp2::task {
 
-Task::Task(TaskSpec spec, std::unique_ptr<cost::CostFunction> f, std::vector<PhaseDef> phases, int nu)
+Task::Task(TaskSpec spec, std::unique_ptr<cost::CostFunction> f, std::vector<PhaseDef> phases, int nu,
+           std::vector<int> contact_sites)
     : spec_(std::move(spec)),
       f_(std::move(f)),
       phases_(std::move(phases)),
       nu_(nu),
       starts_(phases_.size(), std::numeric_limits<double>::infinity()),
+      contact_sites_(std::move(contact_sites)),
+      awaiting_touchdown_(contact_sites_.size(), 0),
       ws_(f_->makeWorkspace()),
       u_zero_(static_cast<std::size_t>(nu), 0.0) {
   schedule();
@@ -34,6 +37,20 @@ void Task::schedule() noexcept {
     rt::at(starts_, p + 1) = rt::at(starts_, p) + d.duration;
     if (d.condition_term >= 0) break;
   }
+  // Each phase's span where its start is known (a swing's progress).
+  for (int p = phase_; p < numPhases(); ++p) {
+    const double t0 = rt::at(starts_, p);
+    if (!std::isfinite(t0)) break;
+    for (cost::TermParams& tp : rt::at(phases_, p).params) {
+      tp.phase_t0 = t0;
+      tp.phase_t1 = t0 + rt::at(phases_, p).duration;
+    }
+  }
+}
+
+PlannedLimb Task::plannedContact(int limb, double t) const {
+  const int p = phaseAt(t);
+  return plannedAt(contacts_, p, limb, rt::at(starts_, p), rt::at(starts_, p) + rt::at(phases_, p).duration, t);
 }
 
 int Task::phaseAt(double t) const noexcept {
@@ -69,6 +86,20 @@ void Task::start(const mjModel* m, mjData* d, double t0, const double* u_hold) {
         p.ref.assign(u_hold, u_hold + nu_);
     }
   }
+  // The contact schedule from where the limbs are, to the terms that follow it.
+  if (!contact_sites_.empty()) {
+    std::vector<cost::Placement> initial(contact_sites_.size());
+    for (std::size_t l = 0; l < contact_sites_.size(); ++l) {
+      const int s = contact_sites_[l];
+      std::copy(d->site_xpos + 3 * s, d->site_xpos + 3 * s + 3, initial[l].p.begin());
+      std::copy(d->site_xmat + 9 * s, d->site_xmat + 9 * s + 9, initial[l].R.begin());
+    }
+    contacts_ = resolveContactSchedule(spec_, initial);
+    std::fill(awaiting_touchdown_.begin(), awaiting_touchdown_.end(), 0);
+    for (int p = 0; p < numPhases(); ++p)
+      for (int i = 0; i < f_->numTerms(); ++i)
+        f_->term(i).followContacts(rt::at(contacts_.phases, p), rt::at(phases_, p).term(i));
+  }
   // Rate-limited targets start from where their site is.
   for (int i = 0; i < f_->numTerms(); ++i) {
     const auto* sp = dynamic_cast<const cost::SitePositionTerm*>(&f_->term(i));
@@ -84,6 +115,30 @@ void Task::start(const mjModel* m, mjData* d, double t0, const double* u_hold) {
   phase_ = 0;
   phase_start_ = t0;
   schedule();
+}
+
+void Task::touchdowns(const mjData* d) {
+  bool any = false;
+  for (std::size_t l = 0; l < awaiting_touchdown_.size(); ++l) {
+    if (awaiting_touchdown_[l] == 0) continue;
+    if (rt::at(rt::at(contacts_.phases, phase_).limbs, l).mode == cost::ContactMode::kSwing) {
+      awaiting_touchdown_[l] = 0;  // swinging again before it came down: its plan stands
+      continue;
+    }
+    const cost::Placement& planned = rt::at(rt::at(contacts_.footholds, phase_), l);
+    const int s = rt::at(contact_sites_, l);
+    if (d->site_xpos[3 * s + 2] > planned.p[2] + kTouchdownHeight) continue;  // not down yet
+    cost::Placement measured;
+    std::copy(d->site_xpos + 3 * s, d->site_xpos + 3 * s + 3, measured.p.begin());
+    std::copy(d->site_xmat + 9 * s, d->site_xmat + 9 * s + 9, measured.R.begin());
+    reanchor(contacts_, spec_, phase_, static_cast<int>(l), landedAt(planned, measured));
+    awaiting_touchdown_[l] = 0;
+    any = true;
+  }
+  if (!any) return;
+  for (int p = phase_; p < numPhases(); ++p)
+    for (int i = 0; i < f_->numTerms(); ++i)
+      f_->term(i).followContacts(rt::at(contacts_.phases, p), rt::at(phases_, p).term(i));
 }
 
 void Task::advanceTargets(double t) {
@@ -126,8 +181,11 @@ bool Task::update(const mjModel* m, mjData* d, double t) {
     ++phase_;
     phase_start_ = std::min(switch_time, t);
     changed = true;
+    for (std::size_t l = 0; l < awaiting_touchdown_.size(); ++l)
+      if (rt::at(rt::at(contacts_.phases, phase_ - 1).limbs, l).mode == cost::ContactMode::kSwing) awaiting_touchdown_[l] = 1;
   }
   if (changed) schedule();
+  touchdowns(d);
   return changed;
 }
 

@@ -23,11 +23,11 @@ int actuatorOfJoint(const mjModel* m, const std::string& joint) {
 }
 
 // The term's type builds it (term_types.h); the target's alias is common.
-BuiltTerm buildTerm(const TermTypes& types, const TermSpec& t, const mjModel* m, int nu) {
+BuiltTerm buildTerm(const TermTypes& types, const TaskSpec& spec, const TermSpec& t, const mjModel* m, int nu) {
   const TermType* type = types.find(t.type);
   if (type == nullptr || !type->build)
     return t.where.error("term '" + t.name + "', field 'type'", "unknown type '" + t.type + "'");
-  auto term = type->build(TermBuilder(t, m, nu));
+  auto term = type->build(TermBuilder(t, m, nu, &spec));
   if (!term) return term.error();
   if (!t.target_name.empty()) (*term)->setTargetName(t.target_name);
   return term;
@@ -73,7 +73,7 @@ Expected<std::unique_ptr<Task>> buildTask(const TaskSpec& spec, const mjModel* m
   auto f = std::make_unique<cost::CostFunction>(m, nu);
   std::vector<cost::TermParams> base;
   for (const auto& ts : spec.terms) {
-    auto t = buildTerm(types, ts, m, nu);
+    auto t = buildTerm(types, spec, ts, m, nu);
     if (!t) return t.error();
     cost::TermParams p;
     p.weight = ts.weight;
@@ -112,7 +112,13 @@ Expected<std::unique_ptr<Task>> buildTask(const TaskSpec& spec, const mjModel* m
     }
     phases.push_back(std::move(d));
   }
-  return std::make_unique<Task>(spec, std::move(f), std::move(phases), nu);
+  std::vector<int> contact_sites;
+  for (const auto& c : spec.contacts) {
+    const int id = mj_name2id(m, mjOBJ_SITE, c.site.c_str());
+    if (id < 0) return c.where.error("contacts." + c.name + ".site", "no site named '" + c.site + "' in the model");
+    contact_sites.push_back(id);
+  }
+  return std::make_unique<Task>(spec, std::move(f), std::move(phases), nu, std::move(contact_sites));
 }
 
 }  // namespace hrp2::task

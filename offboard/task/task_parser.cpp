@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include "offboard/task/schedule_parser.h"
 #include "offboard/task/task_spec.h"
 #include "offboard/task/term_types.h"
 #include "offboard/task/yaml_reader.h"
@@ -137,7 +138,9 @@ Status parsePhase(const YamlReader& r, const YAML::Node& n, PhaseSpec& p, int in
   const std::string f = "phases[" + std::to_string(index) + "]";
   p.where = r.ref(n);
   if (Status s = r.requireMap(n, f); !s) return s;
-  if (Status s = r.checkKeys(n, f, {"name", "duration", "until", "min_duration", "targets", "weights"}); !s) return s;
+  std::set<std::string> keys = {"name", "duration", "until", "min_duration", "targets", "weights"};
+  keys.insert(std::begin(kScheduleKeys), std::end(kScheduleKeys));
+  if (Status s = r.checkKeys(n, f, keys); !s) return s;
   p.name = "phase" + std::to_string(index);
   if (n["name"]) {
     if (Status s = r.string(n["name"], f + ".name", p.name); !s) return s;
@@ -174,7 +177,7 @@ Status parsePhase(const YamlReader& r, const YAML::Node& n, PhaseSpec& p, int in
       p.weights[kv.first.Scalar()] = v;
     }
   }
-  return {};
+  return parsePhaseSchedule(r, n, p);
 }
 
 Expected<TaskSpec> parseRoot(const TermTypes& types, const YamlReader& r, const YAML::Node& root) {
@@ -183,7 +186,7 @@ Expected<TaskSpec> parseRoot(const TermTypes& types, const YamlReader& r, const 
   if (!root.IsMap()) return r.err(root, "", "a task file is a mapping (task, model, horizon, terms, phases)");
   if (Status s = r.checkKeys(root, "",
                              {"task", "description", "model", "controls", "horizon", "terminal_scale", "phase_lookahead", "target_speed", "terms",
-                              "phases"});
+                              "phases", "contacts"});
       !s)
     return s.error();
   if (!root["task"]) return r.err(root, "task", "missing (the task's name)");
@@ -217,6 +220,9 @@ Expected<TaskSpec> parseRoot(const TermTypes& types, const YamlReader& r, const 
   if (root["target_speed"]) {
     if (Status s = r.nonNegative(root["target_speed"], "target_speed", t.target_speed); !s) return s.error();
   }
+  if (root["contacts"]) {
+    if (Status s = parseContacts(r, root["contacts"], t.contacts); !s) return s.error();
+  }
   const auto terms = root["terms"];
   if (!terms) return r.err(root, "terms", "missing (the cost terms)");
   if (!terms.IsSequence() || terms.size() == 0) return r.err(terms, "terms", "expected a non-empty list of terms");
@@ -242,6 +248,7 @@ Expected<TaskSpec> parseRoot(const TermTypes& types, const YamlReader& r, const 
       t.phases.push_back(std::move(ps));
     }
   }
+  if (Status s = checkSchedule(r, root, static_cast<bool>(root["phase_lookahead"]), t); !s) return s.error();
   return t;
 }
 

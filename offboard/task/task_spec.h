@@ -8,7 +8,11 @@
 // entry keeps the file and line it came from, so errors found later, when
 // the spec is bound to a model (task_builder.h), still name file, line and
 // field. Parsing checks syntax, types and unknown fields; nothing here
-// needs MuJoCo.
+// needs MuJoCo. A task that makes and breaks contacts also has a contact
+// schedule: the limbs that may touch (`contacts`) and, per phase, which of
+// them are in contact, which swing to a new foothold and the capture
+// point's support set (tasks/README.md, "Contact schedules";
+// contact_schedule.h resolves it to placements).
 #pragma once
 
 #include <array>
@@ -78,6 +82,7 @@ struct TermSpec {
   double com_height = 0;             // capture_point: ω = sqrt(g / com_height) (0: measured at start)
   std::string reference = "initial"; // posture: initial | values; control: zero | holding | values
   std::vector<double> reference_values;
+  bool support_from_schedule = false;  // capture_point `support: schedule`: the phases' support sets
   std::map<std::string, TermValue> values;  // fields added by a registered type, by key
   SourceRef where;
   std::map<std::string, int> field_line;  // for errors on individual fields
@@ -95,6 +100,27 @@ struct ConditionSpec {
   double below = 0;
 };
 
+// Where a swinging limb lands: a world point, or an offset in the heading
+// frame of a limb's foothold (its own previous one unless `from` names
+// another limb). z: the base foothold's height unless given.
+struct FootholdRule {
+  enum class Kind { kAt, kOffset };
+  Kind kind = Kind::kOffset;
+  std::array<double, 3> xyz{};
+  bool has_z = false;
+  std::string from;  // kOffset: the limb whose foothold the offset is from (empty: the swinging limb)
+};
+
+// A limb leaving its foothold at the phase's start and landing at the new
+// one at its end, along a bump `height` above the straight line, turning
+// by `yaw_deg` about the vertical (relative to its previous foothold).
+struct SwingSpec {
+  FootholdRule to;
+  double height = 0.05;  // m (jrl-walkgen's HRP-2 step height)
+  double yaw_deg = 0;
+  SourceRef where;
+};
+
 struct PhaseSpec {
   std::string name;
   double duration = std::numeric_limits<double>::infinity();  // s, then the next phase
@@ -102,6 +128,21 @@ struct PhaseSpec {
   double min_duration = 0;                                   // a condition is checked after this
   std::map<std::string, std::array<double, 3>> targets;      // by target name
   std::map<std::string, double> weights;                     // by term name
+  // The contact schedule (tasks with a `contacts` section): limbs in
+  // contact (unset: the previous phase's, plus the limbs that landed at its
+  // end, minus those that swing now), the capture point's support set
+  // (unset: the phase's contacts), and the limbs that swing, by limb name.
+  std::optional<std::vector<std::string>> contacts;
+  std::optional<std::vector<std::string>> support;
+  std::map<std::string, SwingSpec> swings;
+  SourceRef where;
+};
+
+// A limb that may make and break contact (a sole, a hand): its site, whose
+// placement at task start is its first foothold.
+struct ContactSpec {
+  std::string name;
+  std::string site;
   SourceRef where;
 };
 
@@ -123,6 +164,9 @@ struct TaskSpec {
   double target_speed = 0;
   std::vector<TermSpec> terms;
   std::vector<PhaseSpec> phases;  // empty: one phase with the terms' own weights and targets
+  std::vector<ContactSpec> contacts;  // the contact schedule's limbs, in file order (empty: none)
+  // The index of the limb named `limb` in contacts, or -1.
+  int contactIndex(const std::string& limb) const;
 };
 
 class TermTypes;  // term_types.h: the cost-term types a file may name

@@ -43,4 +43,17 @@ Expected<std::vector<int>> TermBuilder::joints() const {
   return ids;
 }
 
+Expected<TermBuilder::Limb> TermBuilder::limb(const std::string& name, const std::string& field) const {
+  const int i = task_ == nullptr ? -1 : task_->contactIndex(name);
+  if (i < 0) {
+    std::string list;
+    if (task_ != nullptr)
+      for (const auto& c : task_->contacts) list += (list.empty() ? "" : ", ") + c.name;
+    return error(field, "no contact named '" + name + "' in the task's contacts (" + (list.empty() ? "none" : list) + ")");
+  }
+  auto s = site(task_->contacts[static_cast<std::size_t>(i)].site, field);
+  if (!s) return s.error();
+  return Limb{i, *s};
+}
+
 }  // namespace hrp2::task

@@ -2,8 +2,8 @@
 //
 // Owns the lookups every builder (term_types.h, terms/*.cpp) makes on the
 // compiled model, each failing with the task file's line and the term's
-// field: a site, a body or the joints by name, the term's norm, the
-// solver's control count. A builder returns the cost term; buildTask
+// field: a site, a body or the joints by name, a limb of the task's
+// contact schedule, the term's norm, the solver's control count. A builder returns the cost term; buildTask
 // (task_builder.h) adds it, with its weight, target and reference.
 #pragma once
 
@@ -23,7 +23,9 @@ namespace hrp2::task {
 
 class TermBuilder {
  public:
-  TermBuilder(const TermSpec& spec, const mjModel* m, int nu) : t_(spec), m_(m), nu_(nu) {}
+  // task: the whole file (its contact schedule's limbs); may be null.
+  TermBuilder(const TermSpec& spec, const mjModel* m, int nu, const TaskSpec* task = nullptr)
+      : t_(spec), m_(m), nu_(nu), task_(task) {}
 
   const TermSpec& spec() const { return t_; }
   const mjModel* model() const { return m_; }
@@ -37,11 +39,18 @@ class TermBuilder {
   Expected<int> body(const std::string& name, const std::string& field) const;
   // The ids of the term's `joints` (hinge or slide); every hinge and slide when empty.
   Expected<std::vector<int>> joints() const;
+  // The limb named `name` of the task's contacts (its index there) and its site's id.
+  struct Limb {
+    int index = -1;
+    int site = -1;
+  };
+  Expected<Limb> limb(const std::string& name, const std::string& field) const;
 
  private:
   const TermSpec& t_;
   const mjModel* m_;
   int nu_;
+  const TaskSpec* task_;
 };
 
 // A builder's result: a new T (a cost term) from args.

@@ -9,6 +9,7 @@ namespace hrp2::task {
 // terms/ and its two lines here.
 void addTaskSpaceTerms(TermTypes& types);
 void addJointSpaceTerms(TermTypes& types);
+void addContactTerms(TermTypes& types);
 
 std::string TermReader::field(const std::string& key) const {
   return "term '" + t_.name + "', field '" + key + "'";
@@ -80,7 +81,13 @@ TermField nameField(const std::string& key, std::string TermSpec::*member) {
 void addShippedFields(TermTypes& types) {
   types.addField(nameField("site", &TermSpec::site));
   types.addField(nameField("body", &TermSpec::body));
-  types.addField({"support", [](const TermReader& r, const YAML::Node& v, TermSpec& t) {
+  // Support sites, or `schedule`: the support set of each phase (a task's contact schedule).
+  types.addField({"support", [](const TermReader& r, const YAML::Node& v, TermSpec& t) -> Status {
+                    if (v.IsScalar() && v.Scalar() == "schedule") {
+                      t.support.clear();
+                      t.support_from_schedule = true;
+                      return {};
+                    }
                     return r.yaml().strings(v, r.field("support"), t.support);
                   }});
   types.addField({"joints", [](const TermReader& r, const YAML::Node& v, TermSpec& t) -> Status {
@@ -121,6 +128,7 @@ const TermTypes& TermTypes::shipped() {
     addShippedFields(t);
     addTaskSpaceTerms(t);
     addJointSpaceTerms(t);
+    addContactTerms(t);
     return t;
   }();
   return types;

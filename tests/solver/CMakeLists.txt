@@ -18,7 +18,7 @@ hrp2_add_gtest(solver_alloc_test
   LIBS hrp2_solver hrp2_cost
   LABEL solver)
 hrp2_add_gtest(task_test
-  SOURCES task_test.cpp term_types_test.cpp
+  SOURCES task_test.cpp term_types_test.cpp schedule_test.cpp
   LIBS hrp2_task hrp2_solver hrp2_cost
   LABEL solver)
 

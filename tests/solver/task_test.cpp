@@ -10,6 +10,7 @@
 #include "offboard/cost/frame_terms.h"
 #include "offboard/task/task_builder.h"
 #include "solve_task.h"
+#include "task_text.h"
 #include "test_models.h"
 
 namespace hrp2::task {
@@ -40,21 +41,13 @@ phases:
 phase_lookahead: true
 )";
 
-std::string replaced(std::string s, const std::string& from, const std::string& to) {
-  const auto at = s.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) s.replace(at, from.size(), to);
-  return s;
-}
+using testing::loadToy;
+using testing::replaced;
+using testing::Toy;
 
 // The message for a bad file: one line, the file, the line, the field.
 void expectError(const std::string& yaml, const std::string& line, const std::string& field_or_reason) {
-  auto t = parseTaskText(yaml, "tasks/toy.yaml");
-  ASSERT_FALSE(t) << "accepted: " << field_or_reason;
-  const std::string& msg = t.error().message;
-  EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
-  EXPECT_NE(msg.find(line.empty() ? "tasks/toy.yaml:" : "tasks/toy.yaml:" + line + ":"), std::string::npos) << msg;
-  EXPECT_NE(msg.find(field_or_reason), std::string::npos) << msg;
+  testing::expectError(yaml, "tasks/toy.yaml", line, field_or_reason);
 }
 
 TEST(TaskFile, ParsesTheToyTask) {
@@ -98,23 +91,6 @@ TEST(TaskFile, UnknownFileIsAClearError) {
   auto t = parseTaskFile("/nonexistent/task.yaml");
   ASSERT_FALSE(t);
   EXPECT_NE(t.error().message.find("/nonexistent/task.yaml"), std::string::npos);
-}
-
-struct Toy {
-  mj::ModelPtr model;
-  mj::DataPtr data;
-};
-
-Toy loadToy() {
-  Toy t;
-  auto m = mj::loadModelFromString(solver::testing::kToyBipedXml);
-  EXPECT_TRUE(m);
-  t.model = std::move(m.value());
-  auto d = mj::makeData(t.model.get());
-  EXPECT_TRUE(d);
-  t.data = std::move(d.value());
-  mj_forward(t.model.get(), t.data.get());
-  return t;
 }
 
 TEST(TaskBuild, NamesTheModelObjectsItCannotFind) {

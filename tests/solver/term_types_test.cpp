@@ -12,6 +12,7 @@
 #include "offboard/task/term_builder.h"
 #include "offboard/task/term_types.h"
 #include "solve_task.h"
+#include "task_text.h"
 #include "test_models.h"
 
 namespace hrp2::task {
@@ -69,12 +70,7 @@ terms:
   - {name: torque, type: control, reference: holding, weight: 0.0001}
 )";
 
-std::string replaced(std::string s, const std::string& from, const std::string& to) {
-  const auto at = s.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) s.replace(at, from.size(), to);
-  return s;
-}
+using testing::replaced;
 
 std::string errorOf(const std::string& yaml, const TermTypes& types) {
   auto t = parseTaskText(yaml, "tasks/lift.yaml", types);
@@ -140,15 +136,15 @@ TEST(TermTypes, AnUnknownOrMissingTypeListsTheRegisteredNames) {
   const TermTypes types = withSiteHeight();
   std::string e = errorOf(replaced(kLiftTask, "type: site_height", "type: site_hieght"), types);
   EXPECT_EQ(e, "tasks/lift.yaml:6: field 'terms[0].type': 'site_hieght' is not one of: capture_point, control, "
-               "joint_velocity, posture, site_height, site_placement, site_position, upright");
+               "foothold, joint_velocity, posture, site_height, site_placement, site_position, upright");
   e = errorOf(replaced(kLiftTask, "type: site_height, ", ""), types);
   EXPECT_EQ(e, "tasks/lift.yaml:6: field 'terms[0].type': missing (one of site_position, site_placement, "
-               "capture_point, upright, joint_velocity, posture, control, site_height)");
+               "capture_point, upright, joint_velocity, posture, control, foothold, site_height)");
   // The shipped registry does not know the test's type; a spec that names
   // it anyway is refused by the builder.
   e = errorOf(replaced(kLiftTask, "     height: 1.1, weight: 100}", "     weight: 100}"), TermTypes::shipped());
-  EXPECT_NE(e.find("'site_height' is not one of: capture_point, control, joint_velocity, posture, site_placement, "
-                   "site_position, upright"),
+  EXPECT_NE(e.find("'site_height' is not one of: capture_point, control, foothold, joint_velocity, posture, "
+                   "site_placement, site_position, upright"),
             std::string::npos)
       << e;
   auto spec = parseTaskText(kLiftTask, "tasks/lift.yaml", types);
@@ -162,19 +158,19 @@ TEST(TermTypes, AnUnknownOrMissingTypeListsTheRegisteredNames) {
 
 TEST(TermTypes, TheShippedRegistryTakesTheFieldsAndTypesItTook) {
   const TermTypes& t = TermTypes::shipped();
-  EXPECT_EQ(t.list(), "site_position, site_placement, capture_point, upright, joint_velocity, posture, control");
+  EXPECT_EQ(t.list(), "site_position, site_placement, capture_point, upright, joint_velocity, posture, control, foothold");
   const std::set<std::string> keys = {"name",   "type",   "weight",      "norm",
                                       "site",   "body",   "support",     "joints",
                                       "target", "target_name", "orientation_scale", "com_height",
-                                      "reference"};
+                                      "reference", "contact"};
   EXPECT_EQ(t.keys(), keys);
   std::vector<std::string> order;
   for (const auto& f : t.fields()) order.push_back(f.key);
   const std::vector<std::string> read_order = {"site",        "body",              "support",    "joints",   "target",
-                                               "target_name", "orientation_scale", "com_height", "reference"};
+                                               "target_name", "orientation_scale", "com_height", "reference", "contact"};
   EXPECT_EQ(order, read_order);
   for (const char* name : {"site_position", "site_placement", "capture_point", "upright", "joint_velocity", "posture",
-                           "control"}) {
+                           "control", "foothold"}) {
     const TermType* type = t.find(name);
     ASSERT_NE(type, nullptr) << name;
     EXPECT_TRUE(type->build) << name;

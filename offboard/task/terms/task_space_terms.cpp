@@ -2,7 +2,7 @@
 //
 // Registers site_position (a site to a target point), site_placement (a
 // site held at its initial placement), capture_point (balance over the
-// support sites) and upright (a site's or body's z axis vertical): each
+// support sites, or each phase's support set of a contact schedule) and upright (a site's or body's z axis vertical): each
 // type's required fields and its cost term (offboard/cost/frame_terms.h,
 // capture_point_term.h).
 #include <cmath>
@@ -38,7 +38,8 @@ void addTaskSpaceTerms(TermTypes& types) {
   // ω = sqrt(g / com_height) when given, else measured at task start.
   types.add({"capture_point",
              [](const TermReader& r, TermSpec& t) -> Status {
-               if (t.support.empty()) return r.missing("support", "the support sites, e.g. the soles");
+               if (t.support.empty() && !t.support_from_schedule)
+                 return r.missing("support", "the support sites, e.g. the soles, or 'schedule'");
                return {};
              },
              [](const TermBuilder& b) -> BuiltTerm {
