@@ -40,6 +40,8 @@ Expected<std::unique_ptr<CsvCycleLog>> CsvCycleLog::open(const std::string& path
     const std::string_view name = t.termName(i);
     std::fprintf(f, ",cost_%.*s", static_cast<int>(name.size()), name.data());
   }
+  for (const auto& limb : t.spec().contacts)
+    for (const char* k : {"mode", "x", "y", "z", "yaw"}) std::fprintf(f, ",plan_%s_%s", limb.name.c_str(), k);
   std::fprintf(f, ",limit_excess_rad,error\n");
   return std::unique_ptr<CsvCycleLog>(new CsvCycleLog(f));
 }
@@ -56,6 +58,18 @@ void CsvCycleLog::write(const CycleReport& r, const MpcLoop& loop) {
                         r.cycle_ms, r.tau_s * 1e3, r.lag_sample_s < 0 ? -1.0 : r.lag_sample_s * 1e3, r.cost);
   for (int i = 0; i < loop.task().numTerms() && w > 0 && w < static_cast<int>(sizeof(buf)) - 32; ++i)
     w += std::snprintf(buf + w, sizeof(buf) - static_cast<std::size_t>(w), ",%.6g", r.term_cost[i]);
+  const task::Task& t = loop.task();
+  const double t_apply = r.task_time + r.tau_s;
+  const bool resolved = !t.contactSchedule().limbs.empty();  // at the task's start (the first cycle)
+  for (int l = 0; l < static_cast<int>(t.spec().contacts.size()) && w > 0 && w < static_cast<int>(sizeof(buf)) - 80; ++l) {
+    if (!resolved) {
+      w += std::snprintf(buf + w, sizeof(buf) - static_cast<std::size_t>(w), ",-1,nan,nan,nan,nan");
+      continue;
+    }
+    const cost::LimbPlan& lp = t.limbPlan(l, t_apply);
+    w += std::snprintf(buf + w, sizeof(buf) - static_cast<std::size_t>(w), ",%d,%.5f,%.5f,%.5f,%.5f", static_cast<int>(lp.mode),
+                       lp.to.p[0], lp.to.p[1], lp.to.p[2], task::heading(lp.to));
+  }
   if (w > 0 && w < static_cast<int>(sizeof(buf)) - 2) {
     // The error text without commas or newlines.
     w += std::snprintf(buf + w, sizeof(buf) - static_cast<std::size_t>(w), ",%.4f,", r.limit_excess_rad);

@@ -4,8 +4,13 @@
 // place on a terminal, one line per cycle otherwise, at most `rate_hz`
 // times a second) with the iteration time split, the cost by term and the
 // lag, and a CSV log with one row per cycle of the same quantities (header
-// written first; term columns named cost_<term>). Formatting happens into
-// fixed buffers; a CSV row is one fwrite.
+// written first; term columns named cost_<term>; a task with a contact
+// schedule adds, per limb, what it plans at the cycle's t_apply:
+// plan_<limb>_mode (0 free, 1 in contact, 2 swinging; -1 before the
+// task started) and the foothold it
+// holds or lands on, plan_<limb>_x, _y, _z, _yaw — in the solver's world,
+// the robot's estimate). Formatting happens into fixed buffers; a CSV row
+// is one fwrite.
 #pragma once
 
 #include <cstdio>
