@@ -36,6 +36,12 @@ hrp2_add_gtest(solver_exact_step_test
   LIBS hrp2_task hrp2_solver hrp2_cost
   LABEL solver)
 hrp2_solver_arch(solver_exact_step_test)
+hrp2_add_gtest(solver_step_plan_test
+  SOURCES step_plan_test.cpp closed_loop_states.cpp
+  LIBS hrp2_task hrp2_solver hrp2_cost
+  LABEL solver
+  TIMEOUT 300)
+hrp2_solver_arch(solver_step_plan_test)
 
 # The solver benchmark (make bench): ./solver_bench [--threads=1,2,16] ...
 if(HRP2_BENCH)
