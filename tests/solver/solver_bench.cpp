@@ -1,11 +1,16 @@
 // tests/solver/solver_bench.cpp — the solver's iteration time on the HRP-2.
 //
 // The MPC regime of hrp2-mpc: the whole-body reaching task (torque-driven,
-// 26 controls, planning copy at 20 ms, Euler), N = 25 knots; each measured
+// 26 controls, planning copy at 20 ms, Euler), N = 25 knots, and the
+// stepping task step_to_reach (the same model and controls at 25 ms,
+// N = 32: a 0.8 s horizon, one step), measured from 0.9 s of its task
+// time (through its weight shift and its first swing); each measured
 // cycle shifts the solution by one knot from the plan's own next state
-// (the warm start) and runs one iteration. Per thread count (and per
-// derivative-skip lever) it reports the median iteration time and its split
-// (derivatives / backward pass / line search), beside the paper's figures
+// (the warm start) and runs one iteration. Per task and thread count (and
+// per derivative-skip lever) it reports the median iteration time and its
+// split (derivatives / backward pass / line search), the stepping task's
+// as a ratio to the reaching one's at the same thread count in the same
+// run (what a loaded machine still measures), beside the paper's figures
 // (≈ 50 ms = 40 ms derivatives + 10 ms backward pass, 12 cores at 4 GHz,
 // 25 DOF), and as ratios to the same run's baselines: the single-thread
 // mj_step of the planning model, and the first thread count's iteration.
@@ -19,9 +24,12 @@
 // and MuJoCo's own `mujoco-derivative` on the same planning model (saved as
 // .mjb). Summary lines:
 //   RESULT solver-iteration model=hrp2 knots=25 threads=N median_ms=.. derivatives_ms=.. backward_ms=.. linesearch_ms=..
-//          backward_work_ms=.. shift_ms=..  (the backward sweep follows the derivatives: backward_ms is
-//          its serial tail, backward_work_ms all of it; shift_ms the warm start, outside median_ms)
-//   RESULT solver-iteration-lever model=hrp2 knots=25 threads=N derivative_skip=S median_ms=.. ...
+//          backward_work_ms=.. shift_ms=.. task=whole_body_reaching horizon_s=0.50
+//          (the backward sweep follows the derivatives: backward_ms is its serial tail, backward_work_ms
+//          all of it; shift_ms the warm start, outside median_ms)
+//   RESULT solver-iteration model=hrp2 knots=32 threads=N median_ms=.. ... task=step_to_reach horizon_s=0.80
+//          ratio_to_reaching=..  (median_ms over the reaching task's at N threads, same run)
+//   RESULT solver-iteration-lever model=hrp2 knots=.. threads=N derivative_skip=S median_ms=.. ... task=.. horizon_s=..
 //   RESULT mj-step model=hrp2-planning threads=1 median_us=.. steps_per_s=..
 //   RESULT fd-step model=hrp2-planning us=.. mj_step_us=.. ratio=.. position_us=.. velocity_us=.. acceleration_us=.. constraint_us=.. own_us=.. steps_per_knot=..
 //   RESULT fd-step-mjd model=hrp2-planning us=.. mj_step_us=.. ratio=.. ... (mjd_transitionFD, same run)
@@ -39,6 +47,7 @@
 #include <map>
 #include <unistd.h>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "closed_loop_states.h"
@@ -67,7 +76,13 @@ struct Split {
   std::vector<double> total, deriv, back, ls, shift, back_work;
   int accepted = 0;
 };
-std::map<std::pair<int, int>, Split> g_results;  // (threads, skip)
+// The benchmarked tasks: the paper's whole-body reaching, and the stepping task.
+struct BenchTask {
+  const char* name;
+  double t0;  // task time of the first measured knot
+};
+const BenchTask kTasks[] = {{"whole_body_reaching", 0.0}, {"step_to_reach", 0.9}};
+std::map<std::tuple<int, int, int>, Split> g_results;  // (task, threads, skip)
 double g_step_us = 0;
 
 double median(std::vector<double> v) {
@@ -82,31 +97,37 @@ struct Problem {
   std::vector<double> x0;
 };
 
-Problem& problem() {
-  static Problem* p = [] {
-    auto* pr = new Problem;
-    auto ti = task::loadTaskInstance(task::shippedTaskPath("whole_body_reaching"));
-    if (!ti) {
-      std::fprintf(stderr, "solver_bench: %s\n", ti.error().message.c_str());
-      std::exit(2);
-    }
-    pr->ti = std::move(ti.value());
-    pr->x0 = *task::settledHalfSitting(pr->ti.spec.model, pr->ti.spec.dt);
-    if (Status st = task::startTaskInstance(pr->ti, pr->x0.data(), 0.0); !st) {
-      std::fprintf(stderr, "solver_bench: %s\n", st.error().message.c_str());
-      std::exit(2);
-    }
-    return pr;
-  }();
-  return *p;
+Problem* loadProblem(const BenchTask& t) {
+  auto* pr = new Problem;
+  auto ti = task::loadTaskInstance(task::shippedTaskPath(t.name));
+  if (!ti) {
+    std::fprintf(stderr, "solver_bench: %s\n", ti.error().message.c_str());
+    std::exit(2);
+  }
+  pr->ti = std::move(ti.value());
+  pr->x0 = *task::settledHalfSitting(pr->ti.spec.model, pr->ti.spec.dt);
+  // Started so that its first knot is at task time t.t0 (the phases then in force).
+  if (Status st = task::startTaskInstance(pr->ti, pr->x0.data(), -t.t0); !st) {
+    std::fprintf(stderr, "solver_bench: %s\n", st.error().message.c_str());
+    std::exit(2);
+  }
+  return pr;
+}
+
+// Task i of kTasks, loaded once.
+Problem& problem(int i = 0) {
+  static Problem* p[2] = {nullptr, nullptr};
+  if (p[i] == nullptr) p[i] = loadProblem(kTasks[i]);
+  return *p[i];
 }
 
 void BM_SolverIteration(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
   const int skip = static_cast<int>(state.range(1));
-  Problem& p = problem();
+  const int ti = static_cast<int>(state.range(2));
+  Problem& p = problem(ti);
   solver::IlqrSettings s;
-  s.knots = 25;
+  s.knots = p.ti.spec.knots;
   s.threads = threads;
   s.derivative_skip = skip;
   s.regularization_floor = 0.01;  // as hrp2-mpc
@@ -121,13 +142,13 @@ void BM_SolverIteration(benchmark::State& state) {
     return;
   }
   for (int i = 0; i < 5; ++i) (void)I.iterate();  // the first cycle's warm-up, not measured
-  Split& r = g_results[{threads, skip}];
+  Split& r = g_results[{ti, threads, skip}];
   r = Split{};
   std::vector<double> x1(static_cast<std::size_t>(I.space().nx));
   for (auto _ : state) {
     const solver::Trajectory& tr = I.nominal();
     std::copy(tr.xAt(1), tr.xAt(1) + I.space().nx, x1.begin());
-    const double t1 = tr.t0 + tr.dt;
+    const double t1 = tr.t0 + tr.dt;  // (task clock: the problem started at -t0)
     const auto t0 = Clock::now();
     const Status sh = I.shift(x1.data(), t1);
     const auto t_shift = Clock::now();
@@ -303,22 +324,32 @@ void summary() {
               solver::ThreadPool::hardwareThreads());
   std::printf("baseline, same run: single-thread mj_step of the planning model %.1f us (%.0f steps/s)\n", g_step_us,
               g_step_us > 0 ? 1e6 / g_step_us : 0.0);
-  std::printf("%8s %6s %10s %13s %11s %13s %9s %10s %12s\n", "threads", "skip", "median_ms", "derivatives", "backward",
-              "line search", "shift", "x paper", "in mj_steps");
+  std::printf("%-20s %6s %8s %6s %10s %13s %11s %13s %9s %10s %12s\n", "task", "knots", "threads", "skip", "median_ms",
+              "derivatives", "backward", "line search", "shift", "x paper", "in mj_steps");
   double base = 0;
   for (const auto& [key, r] : g_results) {
+    const auto [ti, threads, skip] = key;
     const double med = median(r.total);
     if (base == 0) base = med;
-    std::printf("%8d %6d %10.1f %13.1f %11.1f %13.1f %9.1f %10.2f %12.0f   (%.2fx the first row; %zu cycles, %d accepted)\n",
-                key.first, key.second, med, median(r.deriv), median(r.back), median(r.ls), median(r.shift), med / 50.0,
-                g_step_us > 0 ? med * 1e3 / g_step_us : 0.0, med / base, r.total.size(), r.accepted);
+    std::printf("%-20s %6d %8d %6d %10.1f %13.1f %11.1f %13.1f %9.1f %10.2f %12.0f   (%.2fx the first row; %zu cycles, %d accepted)\n",
+                kTasks[ti].name, problem(ti).ti.spec.knots, threads, skip, med, median(r.deriv), median(r.back),
+                median(r.ls), median(r.shift), med / 50.0, g_step_us > 0 ? med * 1e3 / g_step_us : 0.0, med / base,
+                r.total.size(), r.accepted);
   }
   for (const auto& [key, r] : g_results) {
-    const char* name = key.second == g_opt.skip ? "solver-iteration" : "solver-iteration-lever";
-    std::printf("RESULT %s model=hrp2 knots=25 threads=%d", name, key.first);
-    if (key.second != g_opt.skip) std::printf(" derivative_skip=%d", key.second);
-    std::printf(" median_ms=%.2f derivatives_ms=%.2f backward_ms=%.2f linesearch_ms=%.2f backward_work_ms=%.2f shift_ms=%.2f\n",
-                median(r.total), median(r.deriv), median(r.back), median(r.ls), median(r.back_work), median(r.shift));
+    const auto [ti, threads, skip] = key;
+    const task::TaskSpec& spec = problem(ti).ti.spec;
+    const char* name = skip == g_opt.skip ? "solver-iteration" : "solver-iteration-lever";
+    std::printf("RESULT %s model=hrp2 knots=%d threads=%d", name, spec.knots, threads);
+    if (skip != g_opt.skip) std::printf(" derivative_skip=%d", skip);
+    std::printf(" median_ms=%.2f derivatives_ms=%.2f backward_ms=%.2f linesearch_ms=%.2f backward_work_ms=%.2f shift_ms=%.2f"
+                " task=%s horizon_s=%.2f",
+                median(r.total), median(r.deriv), median(r.back), median(r.ls), median(r.back_work), median(r.shift),
+                kTasks[ti].name, spec.knots * spec.dt);
+    const auto reaching = g_results.find({0, threads, skip});
+    if (ti != 0 && reaching != g_results.end() && median(reaching->second.total) > 0)
+      std::printf(" ratio_to_reaching=%.3f", median(r.total) / median(reaching->second.total));
+    std::printf("\n");
   }
   if (g_step_us > 0) std::printf("RESULT mj-step model=hrp2-planning threads=1 median_us=%.2f steps_per_s=%.0f\n", g_step_us, 1e6 / g_step_us);
 }
@@ -347,19 +378,21 @@ int main(int argc, char** argv) {
   int n = static_cast<int>(rest.size());
   benchmark::Initialize(&n, rest.data());
   benchmark::RegisterBenchmark("mj_step/planning", BM_MjStep)->UseManualTime()->Iterations(2000)->Unit(benchmark::kMicrosecond);
-  for (int t : g_opt.threads) {
-    benchmark::RegisterBenchmark("solver_iteration", BM_SolverIteration)
-        ->Args({t, g_opt.skip})
-        ->UseManualTime()
-        ->Iterations(g_opt.cycles)
-        ->Unit(benchmark::kMillisecond);
-    if (g_opt.lever_skip > 0 && g_opt.lever_skip != g_opt.skip)
-      benchmark::RegisterBenchmark("solver_iteration", BM_SolverIteration)
-          ->Args({t, g_opt.lever_skip})
+  // The two tasks alternate per thread count, so both see the same load.
+  for (int t : g_opt.threads)
+    for (int ti = 0; ti < 2; ++ti) {
+      benchmark::RegisterBenchmark((std::string("solver_iteration/") + kTasks[ti].name).c_str(), BM_SolverIteration)
+          ->Args({t, g_opt.skip, ti})
           ->UseManualTime()
           ->Iterations(g_opt.cycles)
           ->Unit(benchmark::kMillisecond);
-  }
+      if (g_opt.lever_skip > 0 && g_opt.lever_skip != g_opt.skip)
+        benchmark::RegisterBenchmark((std::string("solver_iteration/") + kTasks[ti].name).c_str(), BM_SolverIteration)
+            ->Args({t, g_opt.lever_skip, ti})
+            ->UseManualTime()
+            ->Iterations(g_opt.cycles)
+            ->Unit(benchmark::kMillisecond);
+    }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   summary();
