@@ -42,7 +42,7 @@ Expected<std::unique_ptr<CsvCycleLog>> CsvCycleLog::open(const std::string& path
   }
   for (const auto& limb : t.spec().contacts)
     for (const char* k : {"mode", "x", "y", "z", "yaw"}) std::fprintf(f, ",plan_%s_%s", limb.name.c_str(), k);
-  std::fprintf(f, ",limit_excess_rad,error\n");
+  std::fprintf(f, ",update_gain,limit_excess_rad,error\n");
   return std::unique_ptr<CsvCycleLog>(new CsvCycleLog(f));
 }
 
@@ -59,7 +59,7 @@ void CsvCycleLog::write(const CycleReport& r, const MpcLoop& loop) {
   for (int i = 0; i < loop.task().numTerms() && w > 0 && w < static_cast<int>(sizeof(buf)) - 32; ++i)
     w += std::snprintf(buf + w, sizeof(buf) - static_cast<std::size_t>(w), ",%.6g", r.term_cost[i]);
   const task::Task& t = loop.task();
-  const double t_apply = r.task_time + r.tau_s;
+  const double t_apply = r.task_time + static_cast<double>(r.t_apply_ns - r.t_measured_ns) * 1e-9;  // on the knot grid
   const bool resolved = !t.contactSchedule().limbs.empty();  // at the task's start (the first cycle)
   for (int l = 0; l < static_cast<int>(t.spec().contacts.size()) && w > 0 && w < static_cast<int>(sizeof(buf)) - 80; ++l) {
     if (!resolved) {
@@ -72,7 +72,7 @@ void CsvCycleLog::write(const CycleReport& r, const MpcLoop& loop) {
   }
   if (w > 0 && w < static_cast<int>(sizeof(buf)) - 2) {
     // The error text without commas or newlines.
-    w += std::snprintf(buf + w, sizeof(buf) - static_cast<std::size_t>(w), ",%.4f,", r.limit_excess_rad);
+    w += std::snprintf(buf + w, sizeof(buf) - static_cast<std::size_t>(w), ",%.4f,%.4f,", r.update_gain, r.limit_excess_rad);
     for (char c : r.error) {
       if (w >= static_cast<int>(sizeof(buf)) - 2) break;
       buf[w++] = (c == ',' || c == '\n') ? ';' : c;

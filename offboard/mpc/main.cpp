@@ -28,6 +28,7 @@
 #include "offboard/task/task_instance.h"
 #include "rt/core/spec_args.h"
 #include "rt/core/summary_line.h"
+#include "rt/robot/runtime_options.h"
 
 namespace {
 
@@ -88,7 +89,8 @@ int main(int argc, char** argv) {
   std::string actuation, link = "inprocess", tracking = "feedback", sim_args, csv_path, status = "auto", robot_log;
   std::vector<std::string> targets;
   double lag = 0.04, plant_lag = -1, duration = 5.0;
-  bool estimate_lag = false, no_state_update = false;
+  bool estimate_lag = false, no_state_update = false, no_knot_grid = false;
+  double state_update_tau = mpc::MpcConfig{}.state_update_tau_s;
   int iterations = 1, first_iterations = 10, threads = 0, skip = 1, knots = 0;
   double reg_floor = 0.01;
   app.add_option("--task", task_arg, "task file, or the name of a shipped task (" HRP2_TASK_DIR ")")->capture_default_str();
@@ -106,6 +108,12 @@ int main(int argc, char** argv) {
   app.add_flag("--estimate-lag", estimate_lag, "estimate tau online from the lags the robot reports");
   app.add_flag("--no-state-update", no_state_update,
                "start each cycle from the previous plan's state, not the measurement (paper Fig. 3b)");
+  app.add_option("--state-update-tau", state_update_tau,
+                 "time constant in s of the state update: the measurement enters the plan at this rate "
+                 "(0: the paper's update, the plan restarts from the measurement every cycle)")
+      ->capture_default_str()->check(CLI::Range(0.0, 10.0));
+  app.add_flag("--no-knot-grid", no_knot_grid,
+               "apply each policy at t_i + tau exactly instead of on the first policy's knot grid");
   app.add_option("--iterations", iterations, "solver iterations per measurement")->capture_default_str()->check(CLI::Range(1, 100));
   app.add_option("--first-iterations", first_iterations, "iterations on the first measurement")
       ->capture_default_str()->check(CLI::Range(1, 1000));
@@ -123,6 +131,15 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"feedback", "feedforward", "reference"}))->capture_default_str();
   app.add_option("--sim", sim_args, "inprocess: plant settings k=v,... (drivers/sim: noise, mismatch, latency, log=CSV)");
   app.add_option("--robot-log", robot_log, "inprocess: the runtime's per-tick CSV (as hrp2-rt --log)");
+  // The in-process robot's other settings: hrp2-rt's own flags, the same code
+  // (rt/robot/runtime_options.h); --duration, --tracking, --plant-lag and
+  // --robot-log above are hrp2-rt's --duration, --mode, --lockstep-lag-ms
+  // (in s) and --log.
+  mpc::SolverLinkContext lctx;
+  CLI::App* robot_flags = app.add_option_group(
+      "in-process robot", "inprocess: the robot's settings, as hrp2-rt's flags of the same names");
+  const std::vector<CLI::Option*> robot_options =
+      rt::bindRuntimeOptions(*robot_flags, lctx.inprocess.robot, rt::RobotFlags::kInProcess);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -131,6 +148,19 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     return fail(std::string(e.what()) + " (see --help)", 2);
+  }
+  // The in-process robot's settings: its own flags mapped, then checked as hrp2-rt checks them.
+  rt::RuntimeOptions& robot_opts = lctx.inprocess.robot;
+  robot_opts.lockstep_lag_ms = (plant_lag >= 0 ? plant_lag : std::max(lag, 0.005)) * 1e3;
+  robot_opts.duration_s = duration;
+  robot_opts.log_path = robot_log;
+  robot_opts.tracking = tracking;
+  if (rt::splitSpec(link).first == "inprocess") {
+    if (auto checked = rt::robotConfig(robot_opts); !checked) return fail(checked.error().message, 2);
+  } else {
+    for (const CLI::Option* o : robot_options) {
+      if (o->count() > 0) return fail(o->get_name() + " is the in-process robot's (--link=inprocess); give it to hrp2-rt", 2);
+    }
   }
 
   // Task, model, solver.
@@ -150,6 +180,8 @@ int main(int argc, char** argv) {
   cfg.lag_s = lag;
   cfg.estimate_lag = estimate_lag;
   cfg.state_update = !no_state_update;
+  cfg.state_update_tau_s = state_update_tau;
+  cfg.knot_grid = !no_knot_grid;
   cfg.iterations = iterations;
   cfg.first_iterations = first_iterations;
   cfg.solver.threads = threads;
@@ -164,14 +196,9 @@ int main(int argc, char** argv) {
   for (const auto& t : targets)
     if (Status st = scripted.add(t); !st) return fail(st.error().message, 2);
 
-  // The link (for inprocess: the robot, told by the inprocess-only flags).
-  mpc::SolverLinkContext lctx;
+  // The link (for inprocess: the robot, told by the inprocess flags).
   lctx.inprocess.sim_args = sim_args;
   lctx.inprocess.scene = model::toString(ti->spec.model.scene);
-  lctx.inprocess.lag_s = plant_lag >= 0 ? plant_lag : std::max(lag, 0.005);
-  lctx.inprocess.duration_s = duration;
-  lctx.inprocess.log_path = robot_log;
-  if (!policy::parseTrackingMode(tracking, &lctx.inprocess.tracking)) return fail("--tracking '" + tracking + "'", 2);
   auto end = links.create(link, lctx);
   if (!end) return fail("--link: " + end.error().message, end.error().code == ErrorCode::kInvalid ? 2 : 3);
   mpc::SolverEnd& robot = **end;
