@@ -3,16 +3,23 @@ hrp2_add_gtest(model_test SOURCES model_test.cpp LIBS hrp2_model LABEL model TIM
 
 # MuJoCo's own check (compile, save, reload, compare) on every scene.
 # mujoco-testxml exits 0 even on a parse error, so its output is matched.
-# It saves and reloads `_tempfile_.xml` in its working directory: each scene
-# gets a directory of its own, or the three (run in parallel) overwrite each
-# other's file (XML_ERROR_FILE_NOT_FOUND on a fresh machine).
+# It saves and reloads `_tempfile_.xml` in the directory of the model file
+# it is given (not its working directory), then deletes it: run on the
+# source tree, the three scenes (run in parallel) overwrite and delete each
+# other's file (XML_ERROR_FILE_NOT_FOUND, 2 failures in 40 runs at -j3), and
+# a killed run leaves it in the tree. So each scene is checked on a copy of
+# the model's XML files of its own, in the build tree (configure_file:
+# copied again whenever a source file changes).
 find_program(MUJOCO_TESTXML mujoco-testxml)
 if(MUJOCO_TESTXML)
+  file(GLOB _model_xml RELATIVE ${HRP2_MODEL_DIR} CONFIGURE_DEPENDS ${HRP2_MODEL_DIR}/*.xml)
   foreach(scene flat table hanging)
     set(_dir ${CMAKE_CURRENT_BINARY_DIR}/testxml_${scene})
-    file(MAKE_DIRECTORY ${_dir})
+    foreach(_xml IN LISTS _model_xml)
+      configure_file(${HRP2_MODEL_DIR}/${_xml} ${_dir}/${_xml} COPYONLY)
+    endforeach()
     add_test(NAME model_testxml_${scene}
-             COMMAND ${MUJOCO_TESTXML} ${HRP2_MODEL_DIR}/scene_${scene}.xml
+             COMMAND ${MUJOCO_TESTXML} ${_dir}/scene_${scene}.xml
              WORKING_DIRECTORY ${_dir})
     set_tests_properties(model_testxml_${scene} PROPERTIES
       LABELS model TIMEOUT 60
