@@ -19,7 +19,7 @@ namespace hrp2::launch {
 
 void addStudiesOptions(CLI::App& cmd, StudiesArgs& a) {
   cmd.add_option("out", a.out, "the studies' folder (studies.md, every run, the figures)")->capture_default_str();
-  cmd.add_option("--only", a.only, "the sections to run, e.g. 4 or 125 (1-4 by default; 5 is the lag sweep)")->capture_default_str();
+  cmd.add_option("--only", a.only, "the sections to run, e.g. 4 or 125 (1-4 by default; 5 is the lag sweep, 6 the pushes while tracking)")->capture_default_str();
   cmd.add_option("--lags", a.lags, "section 5's lags, ms: FIRST:LAST:STEP or a list")->capture_default_str();
 }
 
@@ -115,7 +115,7 @@ class Studies {
       const char* what;  // for stdout
     };
     const Variant variants[] = {
-        {"state_update_on", "the measurement, filtered into the plan (state update, T = 0.1 s)", "on"},
+        {"state_update_on", "the measurement, filtered into the plan (hrp2-mpc's default state update, T = 0.2 s)", "on"},
         {"state_update_paper", "the measurement (the paper's state update, T = 0)", "paper"},
         {"state_update_off", "the previous plan (no state update)", "off"}};
     for (const Variant& v : variants) {
@@ -283,18 +283,18 @@ class Studies {
        << "| scenario | push | largest that passed | capture-point margin then (cm) | the next (N): what failed | its margin (cm) |\n"
        << "|---|---|---|---|---|---|\n";
     struct Dir {
-      const char* name;
+      const char* name;   // the RESULT line's direction= and the folder's
+      const char* label;  // the table's
       double x, y;
     };
-    const Dir dirs[] = {{"forward", 1, 0}, {"backward", -1, 0}, {"sideways (left)", 0, 1}};
+    const Dir dirs[] = {{"forward", "forward", 1, 0}, {"backward", "backward", -1, 0}, {"sideways", "sideways (left)", 0, 1}};
     for (const char* sc : {"whole_body", "multi_contact"}) {
       const double at = std::string(sc) == "whole_body" ? 3.0 : 4.0;
       for (const Dir& d : dirs) {
         double passed = 0, passed_margin = 0, failed = 0, failed_margin = 0;
         std::string why = "—";
         for (double f = 40; f <= 400; f += 40) {
-          std::string slug;
-          for (char c : std::string(d.name)) slug += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+          const std::string slug = d.name;
           Row r = run(sc, "push_" + std::string(sc) + "_" + slug + "_" + formatNumber(f), [&](RunRequest& q) {
             q.spec.robot.plant = "realistic";
             q.gains_file = std::string(HRP2_SOURCE_DIR) + "/offboard/model/identified/realistic.yaml";
@@ -322,7 +322,7 @@ class Studies {
           passed = f;
           passed_margin = v.metrics.balance_margin_cm;
         }
-        md << "| " << sc << " | " << d.name << " | " << (passed > 0 ? formatNumber(passed) + " N" : "none") << " | "
+        md << "| " << sc << " | " << d.label << " | " << (passed > 0 ? formatNumber(passed) + " N" : "none") << " | "
            << (passed > 0 ? fixed(passed_margin, 1) : "—") << " | " << (failed > 0 ? formatNumber(failed) + ": " + why : "none up to 400 N")
            << " | " << (failed > 0 ? fixed(failed_margin, 1) : "—") << " |\n";
         md.flush();

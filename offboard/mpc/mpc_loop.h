@@ -65,7 +65,7 @@ struct MpcConfig {
   // previous plan's own state at t_apply, the measurement ignored (the
   // paper's robot runs).
   bool state_update = true;
-  double state_update_tau_s = 0.1;
+  double state_update_tau_s = 0.2;
   // Policies start on the knot grid of the first one (apply_time.h), so
   // the warm start shifts by whole knots; off: t_apply = t_i + τ̄ exactly.
   // Without state prediction (τ̄ = 0) t_apply is t_i either way.

@@ -18,10 +18,15 @@
 // on the plant, about 5 Hz and undamped in the planning copy), and one
 // Gauss-Newton step per measurement re-planned from them at the solver's
 // rate, a loop whose bandwidth grew as 1/τ: upper-body reaching pivoted
-// on its feet at lags of 15, 20 and 30 ms. With T = 0.1 s every lag from
-// 10 to 60 ms passes, and the switch no longer steps the command: the plan
-// absorbs β of the deviation and the robot's K covers the rest, so the new
-// law at the measured state is the old one to first order.
+// on its feet at lags of 15, 20 and 30 ms. With T = 0.2 s every lag from
+// 10 to 60 ms passes on both plants (66 of 66 lockstep runs), and the
+// switch no longer steps the command: the plan absorbs β of the deviation
+// and the robot's K covers the rest, so the new law at the measured state
+// is the old one to first order. T = 0.1 s passed the sweep too, but left
+// the nominal upper-body reach at 40 ms 0.36 cm worse than the paper's
+// update and let multi-contact on a robot with 2 Nm of unmodelled joint
+// friction fall (the hand's contact with the table entered the plan too
+// slowly); T = 0.05 s failed upper-body reaching at 20 ms with encoder noise.
 // Allocation-free after construction; one thread.
 #pragma once
 
