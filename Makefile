@@ -12,7 +12,7 @@
 #                    opens with a display (VIEW=0: off)
 #   make hil         the paper's experiments, lockstep and wall clock (RESULT lines)
 #   make hil-repeat  each wall-clock experiment RUNS times (20) on both plants: pass rates (BUSY=1: beside a busy loop)
-#   make studies     the paper's studies, tables in out/studies/studies.md (STUDIES=12345: and the lag sweep)
+#   make studies     the paper's studies, tables in out/studies/studies.md (STUDIES=123456: and the lag sweep, the pushes)
 #   make soak        10 min at 1 kHz beside cyclictest (SOAK_SECONDS)
 #   make bench       benchmarks (RESULT lines)
 #   make jitter      RT loop vs cyclictest latency (RESULT lines)
@@ -106,24 +106,29 @@ run: build
 # The paper's experiments, lockstep and wall clock, on both plants (the
 # realistic one with the solver on its identified model), then whole-body
 # over CAN; RESULT lines and figures.
+# (Both commands run whatever the first one's runs gave; the exit status says if any failed.)
 hil: build
+	@rc=0; \
 	$(LAUNCH) run upper_body whole_body multi_contact --clock lockstep,wallclock --plant nominal,realistic --model auto \
-	  --figures --out out/hil
-	$(LAUNCH) run whole_body --clock wallclock --robot can --plant nominal,realistic --model auto --figures --out out/hil/can
+	  --figures --out out/hil || rc=1; \
+	$(LAUNCH) run whole_body --clock wallclock --robot can --plant nominal,realistic --model auto --figures --out out/hil/can || rc=1; \
+	exit $$rc
 
 # Pass rates: every wall-clock experiment RUNS times on both plants, and
 # whole-body over CAN (RESULT pass-rate lines; not part of make test: time).
 # BUSY=1: with one busy loop competing for the cores (a machine not idle).
 BUSY ?= 0
 hil-repeat: build
+	@rc=0; \
 	$(LAUNCH) run upper_body whole_body multi_contact --clock wallclock --plant nominal,realistic --model auto \
-	  --repeat $(RUNS) --busy $(BUSY) --out out/hil-repeat$(if $(filter-out 0,$(BUSY)),-busy$(BUSY))
+	  --repeat $(RUNS) --busy $(BUSY) --out out/hil-repeat$(if $(filter-out 0,$(BUSY)),-busy$(BUSY)) || rc=1; \
 	$(LAUNCH) run whole_body --clock wallclock --robot can --plant nominal,realistic --model auto --repeat $(RUNS) \
-	  --busy $(BUSY) --out out/hil-repeat$(if $(filter-out 0,$(BUSY)),-busy$(BUSY))/can
+	  --busy $(BUSY) --out out/hil-repeat$(if $(filter-out 0,$(BUSY)),-busy$(BUSY))/can || rc=1; \
+	exit $$rc
 
 # The paper's studies (state prediction, state update, tracking modes,
 # model mismatch) in lockstep: out/studies/studies.md and figures;
-# STUDIES=5 (or 12345) adds the lag sweep.
+# STUDIES=5 is the lag sweep, 6 the pushes while tracking (STUDIES=123456: all).
 STUDIES ?= 1234
 studies: build
 	$(LAUNCH) studies out/studies --only $(STUDIES)
