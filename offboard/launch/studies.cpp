@@ -113,17 +113,18 @@ class Studies {
       const char* dir;
       const char* label;
       const char* what;  // for stdout
+      const char* key;   // the solver setting that makes it (nullptr: hrp2-mpc's default)
+      const char* value;
     };
     const Variant variants[] = {
-        {"state_update_on", "the measurement, filtered into the plan (hrp2-mpc's default state update, T = 0.2 s)", "on"},
-        {"state_update_paper", "the measurement (the paper's state update, T = 0)", "paper"},
-        {"state_update_off", "the previous plan (no state update)", "off"}};
+        {"state_update_on", "the measurement, filtered into the plan (hrp2-mpc's default state update, T = 0.2 s)", "on",
+         nullptr, nullptr},
+        {"state_update_paper", "the measurement (the paper's state update, T = 0)", "paper", "state_update_tau", "0"},
+        {"state_update_off", "the previous plan (no state update)", "off", "state_update", "false"}};
     for (const Variant& v : variants) {
-      const std::string dir = v.dir;
-      Row r = run("upper_body", dir, [&](RunRequest& q) {
+      Row r = run("upper_body", v.dir, [&](RunRequest& q) {
         q.spec.lag_ms = 100;
-        if (dir == "state_update_off") scenario::setKey(q.spec.solver, "state_update", "false");
-        if (dir == "state_update_paper") scenario::setKey(q.spec.solver, "state_update_tau", "0");
+        if (v.key != nullptr) scenario::setKey(q.spec.solver, v.key, v.value);
         q.spec.switch_jumps = judge::JointRange{23, 26};
       });
       md << "| " << v.label << " | " << jumpCells(r, false) << " | " << hand(r) << " | "
