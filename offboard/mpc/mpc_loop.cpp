@@ -137,6 +137,14 @@ const CycleReport& MpcLoop::cycle(const policy::RobotStateMsg& msg, policy::Targ
     const auto dt_ns = static_cast<std::int64_t>(std::llround(ti_.spec.dt * 1e9));
     report_.t_apply_ns = applyTimeOnGrid(report_.t_apply_ns, grid_origin_ns_, dt_ns);
   }
+  // The robot waits standing until a policy comes into force at its t_apply,
+  // and it takes the newest one it holds. While it waits, every policy starts
+  // where the first one does, from the state the robot stands in: whichever
+  // arrives last before that instant then starts it from a state it is in.
+  // (A later t_apply would be planned for a robot still standing at t_i, one
+  // that by then tracks the earlier policy: the start kick of issue 20.)
+  const bool waiting = msg.mode == policy::RuntimeMode::kWaiting;
+  if (waiting && start_apply_ns_ > msg.stamp_ns) report_.t_apply_ns = start_apply_ns_;
   const std::int64_t lead_ns = report_.t_apply_ns - msg.stamp_ns;  // the prediction's horizon
   const double t_apply = static_cast<double>(report_.t_apply_ns - t0_ns_) * 1e-9;
 
@@ -224,6 +232,7 @@ const CycleReport& MpcLoop::cycle(const policy::RobotStateMsg& msg, policy::Targ
                     std::to_string(v.index);
   }
   have_policy_ = true;
+  if (waiting) start_apply_ns_ = report_.t_apply_ns;
   report_.seq = seq_;
   report_.cycle_ms = msSince(t_start);
   return report_;
@@ -258,6 +267,7 @@ Status MpcLoop::run(policy::StateSource& states, policy::PolicySink& sink, polic
     if (superseded) {
       t0_ns_ = newer.stamp_ns;
       grid_set_ = false;
+      start_apply_ns_ = 0;  // that policy was never sent
     }
     if (observer != nullptr) observer->onCycle(r, *this);
   }

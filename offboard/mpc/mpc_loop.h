@@ -157,6 +157,7 @@ class MpcLoop {
   std::int64_t last_measured_ns_ = 0;  // the previous cycle's t_i
   std::int64_t grid_origin_ns_ = 0;    // a knot instant of the first policy (apply_time.h)
   bool grid_set_ = false;
+  std::int64_t start_apply_ns_ = 0;    // where the policies sent while the robot waits start
   std::uint64_t seq_ = 0;
   std::uint64_t refusable_ = 0;
   CycleReport report_;

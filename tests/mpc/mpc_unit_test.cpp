@@ -306,24 +306,37 @@ TEST(StateUpdate, TheBlendGoesFromThePlansStateToTheMeasurement) {
 // servos (the fast mode of issue 20). The second policy must start on the
 // first one's knot grid, at or after t_i + τ̄, from the blend by β of the
 // first policy's state there toward the measurement predicted there.
+// Upper-body reaching with tau = 30 ms (1.5 knots) on 2 threads.
+MpcConfig thirtyMsLag(int first_iterations) {
+  MpcConfig cfg;
+  cfg.lag_s = 0.03;
+  cfg.first_iterations = first_iterations;
+  cfg.solver.threads = 2;
+  return cfg;
+}
+
+// The robot standing still in half-sitting, in the runtime mode given.
+policy::RobotStateMsg standing(const task::TaskInstance& ti, policy::RuntimeMode mode) {
+  const mjModel* m = ti.planning.model.get();
+  const std::vector<double> x0 = *task::settledHalfSitting(ti.spec.model, ti.spec.dt);
+  policy::RobotStateMsg msg;
+  msg.mode = mode;
+  std::copy(x0.begin(), x0.begin() + m->nq, msg.q.begin());
+  std::copy(x0.begin() + m->nq, x0.end(), msg.v.begin());
+  return msg;
+}
+
 void secondPlanStartsWhereTheFilterPutsIt(double state_update_tau_s) {
   auto ti = task::loadTaskInstance(task::shippedTaskPath("upper_body_reaching"));
   ASSERT_TRUE(ti) << ti.error().message;
-  MpcConfig cfg;
-  cfg.lag_s = 0.03;
-  cfg.first_iterations = 3;
+  MpcConfig cfg = thirtyMsLag(3);
   cfg.state_update_tau_s = state_update_tau_s;
-  cfg.solver.threads = 2;
   auto loop = MpcLoop::create(*ti, cfg);
   ASSERT_TRUE(loop) << loop.error().message;
   const mjModel* m = ti->planning.model.get();
-  const std::vector<double> x0 = *task::settledHalfSitting(ti->spec.model, ti->spec.dt);
-  policy::RobotStateMsg msg;
+  policy::RobotStateMsg msg = standing(*ti, policy::RuntimeMode::kTracking);
   msg.seq = 1;
   msg.stamp_ns = 1'000'000'000;
-  msg.mode = policy::RuntimeMode::kTracking;
-  std::copy(x0.begin(), x0.begin() + m->nq, msg.q.begin());
-  std::copy(x0.begin() + m->nq, x0.end(), msg.v.begin());
   const std::int64_t apply1 = (*loop)->cycle(msg, nullptr).t_apply_ns;
   const policy::Policy first = (*loop)->policy();
   msg.seq = 2;
@@ -367,6 +380,34 @@ void secondPlanStartsWhereTheFilterPutsIt(double state_update_tau_s) {
 TEST(StateUpdate, TheLoopStartsEachPlanOnTheKnotGridWhereTheFilterPutsIt) {
   secondPlanStartsWhereTheFilterPutsIt(MpcConfig{}.state_update_tau_s);
   secondPlanStartsWhereTheFilterPutsIt(0.0);  // the paper's state update
+}
+
+// While the robot waits for its first policy (wall clock: several are in
+// flight before the first comes into force), every policy starts where the
+// first does, from the state the robot stands in; the robot takes the
+// newest at that instant. Once the robot waits past it (that policy came
+// late or was lost), the next starts one lag later again, on the grid.
+TEST(StateUpdate, PoliciesSentWhileTheRobotWaitsAllStartWhereTheFirstDoes) {
+  auto ti = task::loadTaskInstance(task::shippedTaskPath("upper_body_reaching"));
+  ASSERT_TRUE(ti) << ti.error().message;
+  auto loop = MpcLoop::create(*ti, thirtyMsLag(2));
+  ASSERT_TRUE(loop) << loop.error().message;
+  policy::RobotStateMsg msg = standing(*ti, policy::RuntimeMode::kWaiting);
+  auto cycleAt = [&](std::uint64_t seq, std::int64_t stamp_ns) {
+    msg.seq = seq;
+    msg.stamp_ns = stamp_ns;
+    const CycleReport& r = (*loop)->cycle(msg, nullptr);
+    EXPECT_TRUE(r.error.empty()) << r.error;
+    EXPECT_EQ((*loop)->policy().knot_ns[0], r.t_apply_ns);
+    return r.t_apply_ns;
+  };
+  EXPECT_EQ(cycleAt(1, 1'000'000'000), 1'030'000'000);
+  EXPECT_EQ(cycleAt(2, 1'010'000'000), 1'030'000'000);  // still waiting: the same start
+  EXPECT_EQ(cycleAt(3, 1'025'000'000), 1'030'000'000);
+  EXPECT_EQ(cycleAt(4, 1'035'000'000), 1'070'000'000);  // waited past it: t_i + tau on the grid
+  msg.mode = policy::RuntimeMode::kTracking;
+  EXPECT_EQ(cycleAt(5, 1'040'000'000), 1'070'000'000);  // tracking: t_i + tau on the grid as ever
+  EXPECT_EQ(cycleAt(6, 1'060'000'000), 1'090'000'000);
 }
 
 }  // namespace
