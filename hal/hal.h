@@ -28,6 +28,14 @@ struct JointState {
   std::array<double, kNumJoints> q{};        // rad, quantized by the encoders
   std::array<double, kNumJoints> qd{};       // rad/s (drive-reported or differentiated)
   std::array<std::int32_t, kNumJoints> counts{};  // raw encoder counts
+  // The position target each drive holds now, as the drive reports it
+  // (CiA 402: target position 0x607A). The runtime starts by holding these,
+  // so taking over a robot that stands on its servos never moves it: the
+  // measured posture sits below the targets by the servos' deflection under
+  // load. has_target false: the backend does not know them (the runtime
+  // then holds the measured posture).
+  std::array<double, kNumJoints> target{};
+  bool has_target = false;
 };
 
 // The chest IMU (on CHEST_LINK1, not on the waist): what the unit itself

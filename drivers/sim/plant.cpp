@@ -76,6 +76,7 @@ void Plant::reset() noexcept {
     d_->qpos[2] = 1.0;
     mj_forward(m_, d_);
   }
+  settle();
   steps_ = 0;
   sensed_t_ = d_->time;
   health_ = PlantHealth::kOk;
@@ -83,6 +84,35 @@ void Plant::reset() noexcept {
   pending_head_ = pending_tail_ = 0;
   bad_qacc_warnings0_ = d_->warning[mjWARN_BADQACC].number;
   resetSensors();
+}
+
+// The keyframe is the posture the servos hold, not the one they hold it in:
+// under its own weight the robot sits below its targets by the servos'
+// deflection. A real robot the stack takes over stands still in that
+// deflection, so the plant starts there: settle_s of physics, unobserved,
+// on the keyframe's targets, then the clock back to 0. (Started on the
+// keyframe itself, the robot sagged through the solver's first cycles,
+// which were planned for a robot standing still: issue 20's start kick.)
+// The joints are damped hard while it settles, and only then: the static
+// equilibrium does not depend on damping, and without it the nominal
+// plant's sway on its ankles (no friction) still rang at 4 mm/s after 1 s.
+void Plant::settle() noexcept {
+  if (cfg_.settle_s <= 0.0) return;
+  constexpr double kSettleDampingNms = 200.0;  // per joint, N m s/rad: the sway dies within 0.2 s
+  std::array<double, hal::kNumJoints> damping{};
+  for (std::size_t k = 0; k < damping.size(); ++k) {
+    damping[k] = m_->dof_damping[hm_.ids.dof_adr[k]];
+    m_->dof_damping[hm_.ids.dof_adr[k]] = damping[k] + kSettleDampingNms;
+  }
+  const auto n = static_cast<std::uint64_t>(std::llround(cfg_.settle_s / m_->opt.timestep));
+  std::pair<const mjModel*, mjData*> args{m_, d_};
+  char err[128];
+  for (std::uint64_t i = 0; i < n; ++i) {
+    if (!model::guarded(stepCall, &args, err, sizeof err)) break;  // the first step() reports it again
+  }
+  for (std::size_t k = 0; k < damping.size(); ++k) m_->dof_damping[hm_.ids.dof_adr[k]] = damping[k];
+  d_->time = 0.0;
+  mj_forward(m_, d_);
 }
 
 namespace {
@@ -211,7 +241,9 @@ void Plant::sense(hal::SensorFrame& out, std::int64_t t0_ns) noexcept {
     out.joints.counts[k] = c;
     out.joints.q[k] = hal::countsToRad(i, c);
     out.joints.qd[k] = d_->qvel[hm_.ids.dof_adr[k]];
+    out.joints.target[k] = d_->ctrl[hm_.ids.actuator[k]];  // what the servo holds now
   }
+  out.joints.has_target = true;
   // The IMU and F/T samples as they come out of their latency, each
   // stamped with the instant it measured.
   auto stamp = [t0_ns](double t) { return t0_ns + static_cast<std::int64_t>(std::llround(t * 1e9)); };

@@ -74,6 +74,7 @@ class Plant {
   void applyPush() noexcept;  // the scripted push at the waist (SimConfig::push)
   void checkHealth() noexcept;
   void resetSensors() noexcept;
+  void settle() noexcept;
   void sampleSensors() noexcept;
 
   SimConfig cfg_;

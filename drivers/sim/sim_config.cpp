@@ -15,7 +15,7 @@ namespace {
 
 constexpr std::string_view kHelp =
     "plant=nominal|realistic,mode=lockstep|wall,rate_hz=1000,scene=flat|table|hanging,noise_counts=0,"
-    "latency_ms=0,mass_scale=1,gain_error=0,gain_spread=0,friction_nm=0,gains=FILE,log=FILE.csv,fall_height_m=0.35,"
+    "latency_ms=0,settle_s=1.5,mass_scale=1,gain_error=0,gain_spread=0,friction_nm=0,gains=FILE,log=FILE.csv,fall_height_m=0.35,"
     "fall_tilt_deg=45,seed=1,push=T:FX:FY:FZ:DURATION,model_dir=DIR,config=FILE.yaml,"
     "sensors=realistic|ideal,imu_latency_ms,gyro_noise,gyro_bias,gyro_bias_walk,gyro_lsb,accel_noise,accel_bias,"
     "accel_bias_walk,accel_lsb,ahrs_gain,ft_latency_ms,ft_force_noise,ft_force_bias,ft_force_bias_walk,"
@@ -92,6 +92,7 @@ Status apply(SimConfig& cfg, const std::string& key, const std::string& value) {
       {"rate_hz", {&cfg.rate_hz, 1000.0, 20000.0}},
       {"noise_counts", {&cfg.noise_counts, 0.0, 1e6}},
       {"latency_ms", {&cfg.latency_ms, 0.0, 1000.0}},
+      {"settle_s", {&cfg.settle_s, 0.0, 10.0}},
       {"mass_scale", {&cfg.mass_scale, 0.5, 2.0}},
       {"gain_error", {&cfg.gain_error, -0.9, 10.0}},
       {"gain_spread", {&cfg.gain_spread, 0.0, 0.5}},

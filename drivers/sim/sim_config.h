@@ -90,6 +90,10 @@ struct SimConfig {
   FtErrors ft = realisticFt();
   // Command path.
   double latency_ms = 0.0;          // command takes effect this much later (<= 1000)
+  // The start: the robot stands this long on the keyframe's servo targets
+  // before time 0 (plant.cpp: settle), so it starts still, in its servos'
+  // deflection; 0: it starts on the keyframe posture itself.
+  double settle_s = 1.5;
   // Model mismatch against the solver's model (the HAL's estimates).
   std::string plant = "nominal";    // the preset the other keys started from
   double mass_scale = 1.0;          // every link's mass and inertia x this

@@ -78,6 +78,7 @@ SummaryFields robotSummary(const RobotStatus& robot, const policy::RejectCounter
   f.add("outage_policies_lost", link.outage_policies_lost);
   // The tick and its helpers.
   f.add("clamped_ticks", s.clamped_ticks);
+  f.add("start_hold", s.start_held_targets ? "drive_targets" : "measured_posture");  // rt/runtime/start_hold.h
   f.add("telemetry_dropped", s.telemetry_dropped);
   f.add("hal_refused", s.hal_refused);
   f.add("hal_state", hal::toString(s.hal_state));
@@ -134,7 +135,7 @@ std::string humanSummary(const SummaryFields& f, const RobotStatus& robot) {
   out += "  RT allocations " + (allocs == nullptr || *allocs == "-1" ? std::string("unmeasured") : *allocs);
   out += f.expand(
       ", RT page faults after warm-up minor={minflt} major={majflt}, telemetry dropped {telemetry_dropped}, "
-      "clamped ticks {clamped_ticks}\n"
+      "clamped ticks {clamped_ticks}, held at the start: {start_hold}\n"
       "  estimator: touchdowns {est_touchdowns}, yaw slips {est_yaw_slips} (the feet turned on the floor), ticks with "
       "no foot anchoring {est_no_anchor}, without IMU {est_without_imu}, without F/T {est_without_ft}\n");
   if (const std::string* l = f.find("lockstep"); l != nullptr && *l == "1") {

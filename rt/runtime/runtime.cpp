@@ -6,6 +6,7 @@
 
 #include "rt/core/alloc_guard.h"
 #include "rt/core/saturating.h"
+#include "rt/runtime/start_hold.h"
 
 namespace hrp2::rt {
 
@@ -148,7 +149,7 @@ bool Runtime::tick(const TickInfo& info) noexcept {
 
   estimate(frame_, rs == hal::IoStatus::kOk);
   if (first_tick_) {
-    for (int j = 0; j < hal::kNumJoints; ++j) last_cmd_[static_cast<std::size_t>(j)] = frame_.joints.q[static_cast<std::size_t>(j)];
+    held_targets_.store(startHold(frame_.joints, last_cmd_), std::memory_order_relaxed);  // start_hold.h
     first_tick_ = false;
   }
 
@@ -231,6 +232,7 @@ RuntimeStatus Runtime::status() const {
   s.telemetry_dropped = ring_->dropped();
   s.hal_refused = hal_.refusedWrites();
   s.clamped_ticks = clamped_ticks_.load(std::memory_order_relaxed);
+  s.start_held_targets = held_targets_.load(std::memory_order_relaxed);
   s.hal_state = hal_.state();
   if (s.hal_state == hal::Lifecycle::kError) s.hal_fault = hal_.fault();
   s.tracking = mode_.load(std::memory_order_relaxed);

@@ -59,6 +59,7 @@ struct RuntimeStatus {
   std::uint64_t telemetry_dropped = 0;
   std::uint64_t hal_refused = 0;
   std::uint64_t clamped_ticks = 0;
+  bool start_held_targets = false;         // waiting, it held the drives' targets, not the measurement
   hal::Lifecycle hal_state = hal::Lifecycle::kUnconfigured;
   hal::Fault hal_fault;
   policy::TrackingMode tracking = policy::TrackingMode::kFeedback;
@@ -132,6 +133,7 @@ class Runtime {
 
   // Counters written by the tick, read by status().
   std::atomic<std::uint64_t> clamped_ticks_{0};
+  std::atomic<bool> held_targets_{false};  // the first tick held the drives' targets (start_hold.h)
   // The estimator's counters, copied out by the RT thread after each update
   // (read by status() on another thread).
   std::atomic<std::uint64_t> est_touchdowns_{0}, est_yaw_slips_{0}, est_no_anchor_{0}, est_without_imu_{0},

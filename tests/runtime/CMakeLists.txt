@@ -1,5 +1,5 @@
 hrp2_add_gtest(runtime_test
-  SOURCES watchdog_test.cpp runtime_test.cpp outage_test.cpp receiver_order_test.cpp policy_sources_test.cpp state_publisher_test.cpp ${HRP2_ALLOC_INTERPOSER}
+  SOURCES watchdog_test.cpp runtime_test.cpp outage_test.cpp receiver_order_test.cpp policy_sources_test.cpp state_publisher_test.cpp start_hold_test.cpp ${HRP2_ALLOC_INTERPOSER}
   LIBS hrp2_runtime
   LABEL runtime
   TIMEOUT 180)

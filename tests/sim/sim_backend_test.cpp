@@ -137,6 +137,40 @@ TEST(SimBackend, LockstepHoldsHalfSittingFor60s) {
   std::filesystem::remove(csv);
 }
 
+// The robot starts as one the runtime takes over: standing still in its
+// servos' deflection under its weight, the servos' targets the keyframe's,
+// and each frame reports those targets (what the runtime holds from its
+// first tick, rt/runtime/start_hold.h). settle_s=0: the keyframe itself.
+TEST(SimBackend, StartsStillInTheServosDeflectionAndReportsTheTargets) {
+  for (const char* plant : {"nominal", "realistic"}) {
+    SCOPED_TRACE(plant);
+    Lockstep settled(std::string("plant=") + plant);
+    Lockstep keyframe(std::string("plant=") + plant + ",settle_s=0");
+    hal::SensorFrame f, k;
+    ASSERT_EQ(settled.be->read(f), hal::IoStatus::kOk);
+    ASSERT_EQ(keyframe.be->read(k), hal::IoStatus::kOk);
+    ASSERT_TRUE(f.joints.has_target);
+    EXPECT_EQ(f.stamp_ns, 0);  // the settling is before time 0
+    double sag = 0.0, sag0 = 0.0;
+    for (std::size_t i = 0; i < f.joints.q.size(); ++i) {
+      EXPECT_NEAR(f.joints.target[i], hal::halfSittingJoints()[i], 1e-9) << hal::joints()[i].name;
+      sag = std::max(sag, std::abs(f.joints.target[i] - f.joints.q[i]));
+      sag0 = std::max(sag0, std::abs(k.joints.target[i] - k.joints.q[i]));
+      EXPECT_LT(std::abs(f.joints.qd[i]), 1e-3) << hal::joints()[i].name;  // still
+    }
+    EXPECT_GT(sag, 3e-3);   // the legs carry the robot: the knees sit below their targets
+    EXPECT_LT(sag, 0.05);
+    EXPECT_LT(sag0, 5e-4);  // the keyframe: on the targets, not yet loaded (to the encoders' noise)
+    // Holding the reported targets, it stays where it started.
+    hal::JointCommand hold;
+    hold.q = f.joints.target;
+    hal::SensorFrame g;
+    for (int t = 0; t < 200; ++t) ASSERT_EQ(settled.step(g, hold), hal::IoStatus::kOk);
+    for (std::size_t i = 0; i < g.joints.q.size(); ++i)
+      EXPECT_NEAR(g.joints.q[i], f.joints.q[i], 5e-4) << hal::joints()[i].name;
+  }
+}
+
 TEST(SimBackend, WallClockHoldsHalfSitting) {
   // ctest runs 20 s of real time (HRP2_SIM_WALL_SECONDS overrides; 60 for
   // the full figure). Nothing here asserts a duration: only that
