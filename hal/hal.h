@@ -37,6 +37,10 @@ struct JointState {
   std::array<double, kNumJoints> target{};
   bool has_target = false;
 };
+// A target farther than this from its joint is no servo's deflection under
+// load (far more than any HRP-2 joint's, far less than a jump): whoever
+// takes a robot over from reported targets refuses such a one.
+inline constexpr double kMaxServoDeflectionRad = 0.1;
 
 // The chest IMU (on CHEST_LINK1, not on the waist): what the unit itself
 // reports, in its own frame (the IMU site's axes, hal::Site::kImu), each

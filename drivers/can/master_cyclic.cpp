@@ -318,7 +318,9 @@ hal::IoStatus Cia402Master::doRead(hal::SensorFrame& out) noexcept {
     out.joints.counts[k] = d.position;
     out.joints.q[k] = hal::countsToRad(j, d.position);
     out.joints.qd[k] = hal::countsToRad(j, d.velocity);  // counts/s -> rad/s
+    out.joints.target[k] = hal::countsToRad(j, d.target);  // what the drive was last told to hold
   }
+  out.joints.has_target = true;
   out.imu = hal::ImuSample{};  // no IMU and no F/T on these buses (--sensors brings them)
   out.ft = {};
   const hal::Lifecycle s = state();

@@ -6,6 +6,7 @@
 #include <time.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cerrno>
 #include <thread>
 
@@ -32,6 +33,13 @@ std::string jointList(int shown, Pick pick, Describe describe) {
   }
   if (n > shown) out += " and " + std::to_string(n - shown) + " more";
   return out;
+}
+
+// The target a drive is enabled on: the one it holds (0x607A) when that is
+// a servo's deflection from its joint, else where the joint is.
+std::int32_t enableTarget(int j, std::int32_t held, std::int32_t position) {
+  const double gap = std::abs(hal::countsToRad(j, held) - hal::countsToRad(j, position));
+  return gap <= hal::kMaxServoDeflectionRad ? held : position;
 }
 }  // namespace
 
@@ -252,6 +260,13 @@ Status Cia402Master::configureDrives() {
     if (Status st = sdoRound(it.what, req, nullptr); !st) return st;
   }
 
+  // Where each drive holds its joint now: enabling keeps that target when
+  // it is a servo's deflection from the joint (a robot standing on its
+  // drives sits below their targets), else the target is the position.
+  uploadAll(kTargetPosition, 0);
+  if (Status st = sdoRound("target position", req, &got); !st) return st;
+  for (int j = 0; j < hal::kNumJoints; ++j) rt::at(drive_, j).held = static_cast<std::int32_t>(rt::at(got, j));
+
   uploadAll(kModesDisplay, 0);
   if (Status st = sdoRound("modes of operation display", req, &got); !st) return st;
   for (int j = 0; j < hal::kNumJoints; ++j) {
@@ -281,7 +296,7 @@ Status Cia402Master::walkTo(DriveState goal) {
         all = false;
         continue;
       }
-      d.target = d.position;  // enabling never jumps: the target is where the joint is
+      d.target = enableTarget(j, d.held, d.position);  // enabling never jumps
       const DriveState s = cia402::decodeStatusword(d.statusword);
       if (s != goal) all = false;
       if (s == DriveState::kFault) {

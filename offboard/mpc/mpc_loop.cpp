@@ -144,7 +144,8 @@ const CycleReport& MpcLoop::cycle(const policy::RobotStateMsg& msg, policy::Targ
   // (A later t_apply would be planned for a robot still standing at t_i, one
   // that by then tracks the earlier policy: the start kick of issue 20.)
   const bool waiting = msg.mode == policy::RuntimeMode::kWaiting;
-  if (waiting && start_apply_ns_ > msg.stamp_ns) report_.t_apply_ns = start_apply_ns_;
+  const bool same_start = waiting && start_apply_ns_ > msg.stamp_ns;
+  if (same_start) report_.t_apply_ns = start_apply_ns_;
   const std::int64_t lead_ns = report_.t_apply_ns - msg.stamp_ns;  // the prediction's horizon
   const double t_apply = static_cast<double>(report_.t_apply_ns - t0_ns_) * 1e-9;
 
@@ -177,10 +178,17 @@ const CycleReport& MpcLoop::cycle(const policy::RobotStateMsg& msg, policy::Targ
   if (have_policy_ && !cfg_.state_update) {
     report_.update_gain = 0.0;
     update_->blend(policy_, report_.t_apply_ns, 0.0, x_pred_.data());
-  } else if (have_policy_ && robot_tracks) {
-    if (Status st = predictor_->predict(&policy_, msg.stamp_ns, lead_ns, x_pred_.data()); !st) {
-      x_pred_ = x_;  // fall back to the measurement
-      report_.error = st.error().message;
+  } else if (have_policy_ && (robot_tracks || same_start)) {
+    // Still waiting, with the previous policy starting at the same instant
+    // from where the robot stood a cycle ago, the robot is at rest: no
+    // prediction, and what moves in its measurement is noise (the
+    // estimator's base velocity and tilt), which the filter keeps out as
+    // it does while tracking, so the policies in flight agree.
+    if (robot_tracks) {
+      if (Status st = predictor_->predict(&policy_, msg.stamp_ns, lead_ns, x_pred_.data()); !st) {
+        x_pred_ = x_;  // fall back to the measurement
+        report_.error = st.error().message;
+      }
     }
     report_.update_gain = stateUpdateGain(static_cast<double>(msg.stamp_ns - last_measured_ns_) * 1e-9, cfg_.state_update_tau_s);
     update_->blend(policy_, report_.t_apply_ns, report_.update_gain, x_pred_.data());

@@ -7,7 +7,7 @@
 // 20: the start kick, the first policy restoring it at the rate limit). So
 // the runtime holds the drives' own targets where the backend reports them
 // (hal::JointState::target) and they are plausible: finite, each within
-// kMaxStartDeflectionRad of its joint's measurement. Otherwise (no targets,
+// hal::kMaxServoDeflectionRad of its joint's measurement. Otherwise (no targets,
 // or one implausible: a corrupt or hostile report never moves the robot)
 // it holds the measured posture. Header-only, allocation-free, RT-safe.
 #pragma once
@@ -19,15 +19,12 @@
 
 namespace hrp2::rt {
 
-// Far more than any HRP-2 servo deflects under its load, far less than a jump.
-inline constexpr double kMaxStartDeflectionRad = 0.1;
-
 // Writes the posture to hold into `hold`; returns true when it is the
 // drives' targets, false for the measured posture.
 inline bool startHold(const hal::JointState& j, std::array<double, hal::kNumJoints>& hold) noexcept {
   bool targets = j.has_target;
   for (std::size_t k = 0; targets && k < j.q.size(); ++k)
-    targets = std::isfinite(j.target[k]) && std::abs(j.target[k] - j.q[k]) <= kMaxStartDeflectionRad;
+    targets = std::isfinite(j.target[k]) && std::abs(j.target[k] - j.q[k]) <= hal::kMaxServoDeflectionRad;
   hold = targets ? j.target : j.q;
   return targets;
 }

@@ -86,6 +86,33 @@ TEST_F(ExternalPlantTest, EncodersComeFromThePlantAndTargetsGoToIt) {
   EXPECT_FALSE(plant.faulted());
 }
 
+// A plant standing on its servos reports their targets: each drive starts
+// holding its joint there (0x607A and the command to the plant), so the
+// master that reads 0x607A enables it without moving the robot.
+TEST_F(ExternalPlantTest, DrivesStartOnTheTargetsThePlantHolds) {
+  for (int j = 0; j < hal::kNumJoints; ++j) out_.frame.joints.target[static_cast<std::size_t>(j)] = 0.01 * (j + 1);
+  out_.frame.joints.has_target = true;
+  publish();
+  auto p = ExternalPlant::fromSpec("shm:name=" + name_ + ",wait_s=1", clock_);
+  ASSERT_TRUE(p.ok()) << p.error().message;
+  ExternalPlant& plant = *p.value();
+  plant.attach(raw_);
+  plant.command();
+  const simlink::StampedCommand* c = server_->layout().exchange.takeCommand();
+  ASSERT_NE(c, nullptr);
+  for (int j = 0; j < hal::kNumJoints; ++j) {
+    const double counts_rad = 1.0 / hal::joints()[static_cast<std::size_t>(j)].counts_per_rad;
+    EXPECT_NEAR(c->cmd.q[static_cast<std::size_t>(j)], 0.01 * (j + 1), counts_rad) << j;
+  }
+  for (VirtualBus* b : raw_) {
+    for (const VirtualDrive& d : b->drives()) {
+      std::uint32_t v = 0;
+      ASSERT_TRUE(d.readObject(0x607A, 0, v));
+      EXPECT_EQ(static_cast<std::int32_t>(v), hal::radToCounts(d.joint(), 0.01 * (d.joint() + 1)));
+    }
+  }
+}
+
 TEST_F(ExternalPlantTest, AFallenPlantPutsEveryDriveInFaultWithASensorEmcy) {
   auto p = ExternalPlant::fromSpec("shm:name=" + name_ + ",wait_s=1", clock_);
   ASSERT_TRUE(p.ok()) << p.error().message;

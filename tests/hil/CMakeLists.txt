@@ -50,13 +50,17 @@ foreach(_s IN ITEMS upper_body whole_body multi_contact)
 endforeach()
 
 # The nominal robot on the wall clock (the stiff position-servoed HRP-2 on
-# the solver's own model) is measured by make hil-repeat, not asserted here
-# yet: after the filtered state update each experiment passed 9 of 10 runs
-# (README "Results"), the failures a foot kicked by the first policies after
-# the warm-up (2 of 30) and the upper-body reach's hip-yaw ringing (1 of
-# 10). A case that fails one run in ten would turn make test red; they come
-# back when those two are fixed (issue 20). Upper-body reaching on make
-# run's robot (10 of 10 wall-clock runs) beside the whole-body one:
+# the solver's own model, as the real one is): whole-body reaching and
+# multi-contact, back since the start kick was fixed at its root (a settled
+# plant held on its servos' targets, the policies sent while the robot waits
+# all starting where the first does: README "A foot kicked at the start";
+# 15 of 15 runs each since). Upper-body reaching on it stays with make
+# hil-repeat until its hip-yaw ringing is fixed (14 of 15: one run in
+# fifteen would turn make test red). Upper-body reaching on make run's robot
+# instead, beside the whole-body one:
+foreach(_s IN ITEMS whole_body multi_contact)
+  hrp2_hil_test(hil_${_s}_wallclock ${_s} LABELS "hil;wallclock" SERIAL ARGS --clock wallclock)
+endforeach()
 hrp2_hil_test(hil_upper_body_realistic_identified_wallclock upper_body LABELS "hil;wallclock" SERIAL
   ARGS --clock wallclock --plant realistic --model ${_shipped})
 

@@ -393,18 +393,22 @@ TEST(StateUpdate, PoliciesSentWhileTheRobotWaitsAllStartWhereTheFirstDoes) {
   auto loop = MpcLoop::create(*ti, thirtyMsLag(2));
   ASSERT_TRUE(loop) << loop.error().message;
   policy::RobotStateMsg msg = standing(*ti, policy::RuntimeMode::kWaiting);
+  double gain = 0;
   auto cycleAt = [&](std::uint64_t seq, std::int64_t stamp_ns) {
     msg.seq = seq;
     msg.stamp_ns = stamp_ns;
     const CycleReport& r = (*loop)->cycle(msg, nullptr);
     EXPECT_TRUE(r.error.empty()) << r.error;
     EXPECT_EQ((*loop)->policy().knot_ns[0], r.t_apply_ns);
+    gain = r.update_gain;
     return r.t_apply_ns;
   };
   EXPECT_EQ(cycleAt(1, 1'000'000'000), 1'030'000'000);
-  EXPECT_EQ(cycleAt(2, 1'010'000'000), 1'030'000'000);  // still waiting: the same start
+  EXPECT_EQ(cycleAt(2, 1'010'000'000), 1'030'000'000);  // still waiting: the same start,
+  EXPECT_NEAR(gain, -std::expm1(-0.01 / MpcConfig{}.state_update_tau_s), 1e-12);  // its noise filtered
   EXPECT_EQ(cycleAt(3, 1'025'000'000), 1'030'000'000);
-  EXPECT_EQ(cycleAt(4, 1'035'000'000), 1'070'000'000);  // waited past it: t_i + tau on the grid
+  EXPECT_EQ(cycleAt(4, 1'035'000'000), 1'070'000'000);  // waited past it: t_i + tau on the grid,
+  EXPECT_EQ(gain, 1.0);                                  // from the whole measurement
   msg.mode = policy::RuntimeMode::kTracking;
   EXPECT_EQ(cycleAt(5, 1'040'000'000), 1'070'000'000);  // tracking: t_i + tau on the grid as ever
   EXPECT_EQ(cycleAt(6, 1'060'000'000), 1'090'000'000);

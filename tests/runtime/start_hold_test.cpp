@@ -38,7 +38,7 @@ TEST(StartHold, HoldsTheMeasuredPostureWithoutPlausibleTargets) {
   EXPECT_FALSE(rt::startHold(nan, hold));
   EXPECT_EQ(hold, nan.q);
   hal::JointState far = standing();  // a corrupt report: a jump, never a deflection
-  far.target[3] = far.q[3] + rt::kMaxStartDeflectionRad + 1e-6;
+  far.target[3] = far.q[3] + hal::kMaxServoDeflectionRad + 1e-6;
   EXPECT_FALSE(rt::startHold(far, hold));
   EXPECT_EQ(hold, far.q);
 }

@@ -40,6 +40,9 @@ void ExternalPlant::attach(const std::vector<VirtualBus*>& buses) {
     for (VirtualDrive& d : b->drives()) {
       d.setExternalJoint(true);
       d.setMeasured(rt::at(frame_.joints.counts, d.joint()), 0);
+      // Where the plant's servo holds the joint (it sits below, under load);
+      // a plant that does not say keeps the drive's power-on position.
+      if (frame_.joints.has_target) d.holdAt(hal::radToCounts(d.joint(), rt::at(frame_.joints.target, d.joint())));
     }
   }
 }

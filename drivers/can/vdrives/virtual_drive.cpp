@@ -55,7 +55,7 @@ void VirtualDrive::resetApplication() noexcept {
   state_ = DriveState::kSwitchOnDisabled;  // not-ready-to-switch-on passes by itself
   cw_ = 0;
   mode_ = 1;  // profile position until the master asks for CSP
-  target_ = positionCounts();
+  target_ = external_ ? commanded_ : positionCounts();  // an external joint: what its servo holds
   velocity_ = 0;
   following_error_ = false;
   error_register_ = 0;

@@ -91,6 +91,12 @@ class VirtualDrive {
     velocity_ = velocity_counts;
   }
   std::int32_t commandedCounts() const noexcept { return commanded_; }
+  // An external joint already held by its servo when the drive comes up
+  // (the plant standing on the targets it reports): the drive's target
+  // position (0x607A) and its commanded target start there, and a reset
+  // keeps them (the brake holds), so a master that reads 0x607A takes the
+  // robot over without moving it.
+  void holdAt(std::int32_t target_counts) noexcept { target_ = commanded_ = target_counts; }
 
   // What a test may look at.
   std::uint8_t node() const noexcept { return cfg_.node; }
