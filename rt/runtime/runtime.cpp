@@ -182,7 +182,7 @@ bool Runtime::tick(const TickInfo& info) noexcept {
     case RuntimeMode::kFallback:  // the standing fallback
       fallback_.command(now, frame_, cmd_);
       break;
-    case RuntimeMode::kWaiting:  // hold the posture found at start
+    case RuntimeMode::kWaiting:  // hold what was held at start (start_hold.h)
     case RuntimeMode::kHold:     // freeze the targets
     case RuntimeMode::kFault:
     case RuntimeMode::kStopped:
