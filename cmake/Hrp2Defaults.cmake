@@ -41,8 +41,14 @@ function(hrp2_add_gtest name)
   if(NOT A_TIMEOUT)
     set(A_TIMEOUT 120)
   endif()
+  # Under qemu-user (a cross build's tests here) a test can tell, and leave
+  # out what the emulator itself disturbs (runtime_fixtures.h: page faults).
+  set(_env "")
+  if(CMAKE_CROSSCOMPILING_EMULATOR)
+    set(_env ENVIRONMENT HRP2_UNDER_EMULATOR=1)
+  endif()
   gtest_discover_tests(${name}
-    PROPERTIES LABELS ${A_LABEL} TIMEOUT ${A_TIMEOUT}
+    PROPERTIES LABELS ${A_LABEL} TIMEOUT ${A_TIMEOUT} ${_env}
     DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 endfunction()
 

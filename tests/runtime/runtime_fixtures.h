@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <climits>
+#include <cstdlib>
 #include <functional>
 
 #include <gtest/gtest.h>
@@ -38,6 +39,13 @@ inline void expectNoPageFaultsAfterWarmup(const LoopCounters& c) {
                << "): the sanitizer maps its own memory (a thread's signal context, its stack depot, shadow) lazily "
                   "and the first touches fault on the RT thread outside the project's code; the plain build asserts 0";
 #else
+  if (const char* e = std::getenv("HRP2_UNDER_EMULATOR"); e != nullptr && *e != '\0') {
+    GTEST_SKIP() << "RT page faults after warm-up not asserted under an emulator (saw minor=" << c.minor_faults_after_warmup
+                 << " major=" << c.major_faults_after_warmup
+                 << "): qemu-user counts its own on the thread, translating a path the first time it runs (a hold, "
+                    "the fallback's entry after warm-up) into pages it touches then; natively (the onboard computer "
+                    "too) this asserts 0";
+  }
   EXPECT_EQ(c.minor_faults_after_warmup, 0);
   EXPECT_EQ(c.major_faults_after_warmup, 0);
 #endif
