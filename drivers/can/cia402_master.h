@@ -130,6 +130,7 @@ class Cia402Master final : public hal::Backend {
     std::uint16_t controlword = 0;
     std::int32_t target = 0;
     std::int32_t held = 0;          // the drive's own target position (0x607A) at configure
+    bool held_valid = false;        // until the first enable after that configure
     std::uint8_t malformed_fn = 0;  // last malformed frame: function code >> 7, its DLC
     std::uint8_t malformed_len = 0;
     std::uint16_t last_emcy = 0;    // the latest EMCY code seen during a lifecycle call

@@ -35,9 +35,10 @@ std::string jointList(int shown, Pick pick, Describe describe) {
   return out;
 }
 
-// The target a drive is enabled on: the one it holds (0x607A) when that is
-// a servo's deflection from its joint, else where the joint is.
-std::int32_t enableTarget(int j, std::int32_t held, std::int32_t position) {
+// The target a drive is enabled on: the one it held at configure (0x607A)
+// when that is a servo's deflection from its joint, else where the joint is.
+std::int32_t enableTarget(int j, bool held_valid, std::int32_t held, std::int32_t position) {
+  if (!held_valid) return position;
   const double gap = std::abs(hal::countsToRad(j, held) - hal::countsToRad(j, position));
   return gap <= hal::kMaxServoDeflectionRad ? held : position;
 }
@@ -265,7 +266,10 @@ Status Cia402Master::configureDrives() {
   // drives sits below their targets), else the target is the position.
   uploadAll(kTargetPosition, 0);
   if (Status st = sdoRound("target position", req, &got); !st) return st;
-  for (int j = 0; j < hal::kNumJoints; ++j) rt::at(drive_, j).held = static_cast<std::int32_t>(rt::at(got, j));
+  for (int j = 0; j < hal::kNumJoints; ++j) {
+    rt::at(drive_, j).held = static_cast<std::int32_t>(rt::at(got, j));
+    rt::at(drive_, j).held_valid = true;
+  }
 
   uploadAll(kModesDisplay, 0);
   if (Status st = sdoRound("modes of operation display", req, &got); !st) return st;
@@ -296,7 +300,7 @@ Status Cia402Master::walkTo(DriveState goal) {
         all = false;
         continue;
       }
-      d.target = enableTarget(j, d.held, d.position);  // enabling never jumps
+      d.target = enableTarget(j, d.held_valid, d.held, d.position);  // enabling never jumps
       const DriveState s = cia402::decodeStatusword(d.statusword);
       if (s != goal) all = false;
       if (s == DriveState::kFault) {
@@ -387,6 +391,9 @@ Status Cia402Master::onActivate() {
     armSupervision();
     return st;
   }
+  // Enabled on what they held: a later enable without a new configure (after
+  // a deactivate) starts on the joints' positions, never on that stale value.
+  for (DriveIo& d : drive_) d.held_valid = false;
   armSupervision();
   return Status::Ok();
 }
