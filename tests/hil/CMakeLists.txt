@@ -54,9 +54,9 @@ endforeach()
 # multi-contact, back since the start kick was fixed at its root (a settled
 # plant held on its servos' targets, the policies sent while the robot waits
 # all starting where the first does: README "A foot kicked at the start";
-# 15 of 15 runs each since). Upper-body reaching on it stays with make
-# hil-repeat until its hip-yaw ringing is fixed (14 of 15: one run in
-# fifteen would turn make test red). Upper-body reaching on make run's robot
+# 31 of 31 runs each since). Upper-body reaching on it stays with make
+# hil-repeat until its hip-yaw ringing is fixed (23 of 25 since: one run
+# in ten or so would turn make test red). Upper-body reaching on make run's robot
 # instead, beside the whole-body one:
 foreach(_s IN ITEMS whole_body multi_contact)
   hrp2_hil_test(hil_${_s}_wallclock ${_s} LABELS "hil;wallclock" SERIAL ARGS --clock wallclock)
