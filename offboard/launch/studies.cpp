@@ -295,8 +295,7 @@ class Studies {
         double passed = 0, passed_margin = 0, failed = 0, failed_margin = 0;
         std::string why = "—";
         for (double f = 40; f <= 400; f += 40) {
-          const std::string slug = d.name;
-          Row r = run(sc, "push_" + std::string(sc) + "_" + slug + "_" + formatNumber(f), [&](RunRequest& q) {
+          Row r = run(sc, "push_" + std::string(sc) + "_" + d.name + "_" + formatNumber(f), [&](RunRequest& q) {
             q.spec.robot.plant = "realistic";
             q.gains_file = std::string(HRP2_SOURCE_DIR) + "/offboard/model/identified/realistic.yaml";
             scenario::Fault push;
@@ -312,7 +311,7 @@ class Studies {
           const judge::Verdict& v = r.outcome->verdict;
           std::printf("RESULT push scenario=%s direction=%s force_n=%s pass=%d fell=%d feet_cm=%.2f hand_error_cm=%.2f "
                       "balance_margin_cm=%.1f\n",
-                      sc, slug.c_str(), formatNumber(f).c_str(), v.pass ? 1 : 0, v.fell ? 1 : 0, v.metrics.foot_slip_cm,
+                      sc, d.name, formatNumber(f).c_str(), v.pass ? 1 : 0, v.fell ? 1 : 0, v.metrics.foot_slip_cm,
                       v.metrics.hand_error_cm, v.metrics.balance_margin_cm);
           if (!v.pass) {
             failed = f;

@@ -19,7 +19,8 @@
 // Gauss-Newton step per measurement re-planned from them at the solver's
 // rate, a loop whose bandwidth grew as 1/τ: upper-body reaching pivoted
 // on its feet at lags of 15, 20 and 30 ms. With T = 0.2 s every lag from
-// 10 to 60 ms passes on both plants (66 of 66 lockstep runs), and the
+// 10 to 60 ms passed on both plants (66 of 66 lockstep runs; 65 of 66 since
+// the plant starts settled, README "Lag sweep"), and the
 // switch no longer steps the command: the plan absorbs β of the deviation
 // and the robot's K covers the rest, so the new law at the measured state
 // is the old one to first order. T = 0.1 s passed the sweep too, but left
